@@ -106,9 +106,11 @@ def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), 
 
                 for preset in PRESETS:
                     f = fault_tolerant_estimate(c, preset)
-                    rows.append({**base, "kind": "fault-tolerant", "framework": f"qdk:{f.qubit_model}",
-                                 "logical_qubits": f.logical_qubits, "physical_qubits": f.physical_qubits,
-                                 "code_distance": f.code_distance, "runtime_s": f.runtime_s, "t_states": f.t_states})
+                    rows.append({**base, "kind": "fault-tolerant", "framework": f"qdk:{preset}",
+                                 "qubit_model": f.qubit_model, "logical_qubits": f.logical_qubits,
+                                 "physical_qubits": f.physical_qubits, "code_distance": f.code_distance,
+                                 "code_cycle_s": f.code_cycle_s, "runtime_s": f.runtime_s,
+                                 "t_states": f.t_states, "error": f.error})
             if progress:
                 progress()
     return rows

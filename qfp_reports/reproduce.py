@@ -158,7 +158,8 @@ def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None) -> dic
         "## Table III: gate times by flight category", "", "Method: " + __doc__.split("Method (Table III): ")[1].split(
             "The full-route")[0].strip().replace("\n", " "), "",
         "Profiles: " + "; ".join(f"{n} ({load_profile(n).description})" for n in available_profiles())
-        + ". The paper's neutral-atom column has no qfp profile yet (no cited source for its gate times).", "",
+        + ". The paper took its times from Suchara et al. 2013; qfp's come from the sources each profile"
+        " file cites (its header comment and every gate's ``source``).", "",
         table3_markdown(runs),
         "## Is the speed-up real? Full-route time", "",
         "Quantum time = sum over every round of its circuit's serial gate time / ASAP critical path (gates only:"

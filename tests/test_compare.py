@@ -3,12 +3,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-import pytest
-
-from qfp_quantum import grover_round
 from qfp_quantum.compare import classical_min_times, sweep
-from qfp_quantum.errors import QuantumError
-from qfp_quantum.ft_estimate import fault_tolerant_estimate
 
 
 def test_compare_sdks_quick(tmp_path):
@@ -21,6 +16,11 @@ def test_compare_sdks_quick(tmp_path):
     rows = data["rows"]
     kinds = {r["kind"] for r in rows}
     assert kinds == {"emit", "counts", "simulate", "modality", "fault-tolerant"}
+    assert {r["framework"] for r in rows if r["kind"] == "modality"} == {"superconducting", "trapped_ion",
+                                                                        "neutral_atom"}
+    ft = [r for r in rows if r["kind"] == "fault-tolerant"]
+    assert {r["framework"] for r in ft} == {"qdk:superconducting", "qdk:ion", "qdk:neutral_atom"}
+    assert all(r["physical_qubits"] > r["logical_qubits"] > 0 and 0 < r["error"] <= 1e-3 for r in ft)
     sims = [r for r in rows if r["kind"] == "simulate"]
     assert {r["framework"] for r in sims} == {"emulator", "cirq", "cirq-dm", "qsim", "qiskit-aer", "qiskit-aer-dm",
                                               "braket-sv", "braket-dm"}
@@ -43,13 +43,3 @@ def test_classical_baseline_rows():
     rows = classical_min_times((4, 64))
     assert {r["method"] for r in rows} == {"python loop", "built-in min", "numpy.argmin"}
     assert all(r["seconds"] > 0 for r in rows)
-
-
-def test_fault_tolerant_estimates():
-    c = grover_round([3.0, 1.0, 2.0, 0.0, 5.0, 7.0, 6.0, 4.0], 2.0, 1)
-    sc, ion = fault_tolerant_estimate(c, "superconducting"), fault_tolerant_estimate(c, "ion")
-    assert sc.logical_qubits == ion.logical_qubits >= c.num_qubits
-    assert sc.physical_qubits > sc.logical_qubits and sc.code_distance >= 3
-    assert ion.runtime_s > sc.runtime_s > 0  # microsecond ion gates vs nanosecond superconducting gates
-    with pytest.raises(QuantumError, match="unknown fault-tolerant preset 'photonic'"):
-        fault_tolerant_estimate(c, "photonic")

@@ -12,7 +12,7 @@ from qfp_quantum.modalities import ModalityError, available_profiles, estimate, 
 
 
 def test_bundled_profiles_cover_the_paper_basis():
-    assert {"superconducting", "trapped_ion"} <= set(available_profiles())
+    assert {"superconducting", "trapped_ion", "neutral_atom"} <= set(available_profiles())
     for name in available_profiles():
         p = load_profile(name)
         for gate in BASES["paper"]:
@@ -60,6 +60,26 @@ def test_trapped_ion_numbers_come_from_the_braket_schema():
     assert p.time_s("PREP_X") == pytest.approx(timing["reset"] + timing["1Q"])
 
 
+def test_neutral_atom_numbers_come_from_the_qdk_model():
+    from qdk.qre import ISAContext, instruction_name
+    from qdk.qre.models import NeutralAtom
+
+    model = NeutralAtom()
+    ns = {instruction_name(i.id): i.expect_time() * 1e-9 for i in model.provided_isa(ISAContext(model))}
+    p = load_profile("neutral_atom")
+    assert p.time_s("H") == pytest.approx(ns["H"])
+    for g in ("X", "Y"):
+        assert p.time_s(g) == pytest.approx(2 * ns["SQRT_X"])
+    for g in ("Z", "S", "T"):
+        assert p.time_s(g) == ns["RZ"] == 0
+    assert p.time_s("CX") == pytest.approx(ns["CNOT"]) == pytest.approx(ns["CZ"] + 2 * ns["H"])
+    assert p.time_s("SWAP") == pytest.approx(3 * ns["CNOT"])
+    assert p.time_s("MEAS_Z") == pytest.approx(ns["MEAS_Z"])
+    assert p.time_s("PREP_Z") == pytest.approx(ns["MEAS_RESET_Z"])
+    assert p.time_s("MEAS_X") == pytest.approx(ns["H"] + ns["MEAS_Z"])
+    assert p.time_s("PREP_X") == pytest.approx(ns["MEAS_RESET_Z"] + ns["H"])
+
+
 def test_serial_and_critical_path():
     c = Circuit(3, (make_op("H", 0), make_op("H", 1), make_op("X", 2), make_op("CX", (0, 1))))
     p = load_profile("trapped_ion")
@@ -75,7 +95,8 @@ def test_estimates_of_grover_rounds():
     for name in available_profiles():
         e = estimate(c, name)
         assert 0 < e.critical_path_s <= e.serial_s and e.gates == len(low.ops)
-    assert estimate(c, "superconducting").serial_s < estimate(c, "trapped_ion").serial_s
+    sc, na, ion = (estimate(c, n).serial_s for n in ("superconducting", "neutral_atom", "trapped_ion"))
+    assert sc < na < ion
 
 
 def test_user_profile_and_errors(tmp_path):

@@ -6,6 +6,7 @@ from pathlib import Path
 import numpy as np
 
 from qfp_quantum import QuantumMinFinder, grover_round, minimum
+from qfp_quantum.modalities import available_profiles
 from qfp_reports.reproduce import run_routes
 
 
@@ -20,7 +21,8 @@ def test_reproduce_paper_quick(tmp_path):
     assert len(table1) == 9
     assert len([line for line in md.splitlines() if "formula's value for" in line]) == 4  # the marked rows
     t3 = [line for line in md.splitlines() if line.startswith("| Short Domestic") or line.startswith("| International")]
-    assert len(t3) == 2 * 2 and all(line.count("/") >= 4 for line in t3)  # qfp / paper per gate
+    assert len(t3) == 2 * len(available_profiles()) and all(line.count("/") >= 4 for line in t3)  # qfp / paper
+    assert not any("n/a" in line for line in t3)  # every bundled modality has the paper's column beside it
     times = [line for line in md.splitlines() if line.startswith("| ") and " ms | " in line and "Category" not in line]
     assert len(times) == 3  # quick mode: one route per category
 
@@ -48,4 +50,4 @@ def test_gate_totals_scale_with_rounds():
     run = run_routes([PAPER_ROUTES[0]])[0]
     assert run.exact and run.rounds > 0 and run.gate_counts["H"] > 0
     assert 0 < run.critical_path_s["superconducting"] <= run.serial_s["superconducting"]
-    assert run.serial_s["superconducting"] < run.serial_s["trapped_ion"]
+    assert run.serial_s["superconducting"] < run.serial_s["neutral_atom"] < run.serial_s["trapped_ion"]

@@ -16,7 +16,8 @@ Observation (a Dict of fixed-shape arrays padded to ``capacity`` nodes):
 Reward: ``step_reward`` (default -1) per expansion; on termination add
 ``-regret_coef * (path_kg - optimum_kg) / optimum_kg`` (default regret_coef 100: 1 % excess = -1).
 ``info`` holds both parts, the exact distances (``distance_kg``, float64, inf when unreached),
-and at termination the path, its fuel and the optimum.
+``optimum_kg`` and ``optimum_expansions`` (the nodes Dijkstra itself settles on this mesh), and
+at termination the path and its fuel.
 Invalid action: ``invalid_action="raise"`` (default, InvalidActionError) or ``"penalize"``
 (reward ``invalid_penalty``, episode terminates, ``info["invalid_action"] = True``).
 """
@@ -27,7 +28,7 @@ import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
 
-from qfp_graph import shortest_path
+from qfp_graph import dag_distances, dijkstra_expansions
 from qfp_graph.sssp import path_cost_kg
 
 from .errors import EnvConfigError, InvalidActionError
@@ -128,16 +129,24 @@ class DijkstraExpansionEnv(gym.Env):
         # Any path takes one edge per layer: the sum of the layers' heaviest edges bounds its fuel.
         self.scale = float(np.maximum.reduceat(mesh.weights, mesh.edge_layer_ptr[:-1]).sum())
         self._inv_scale = 1.0 / self.scale if self.scale > 0 else 0.0
-        self.optimum = shortest_path(mesh, "dag")
+        exact = dag_distances(mesh)  # the optimum's fuel and Dijkstra's own expansion count
+        self.optimum_kg = float(exact[mesh.target])
+        self.optimum_expansions = dijkstra_expansions(mesh, exact)
         self.dist_norm = np.full(c, UNREACHED, dtype=np.float32)  # the observation's distance, kept in step
         self.dist_norm[mesh.source] = 0.0
         self.steps = 0
         self.max_steps = self.max_steps_arg or 4 * v
         self.reopened = 0
-        self._episode_info = {"num_nodes": v, "optimum_kg": self.optimum.cost_kg,
-                              "optimum_expansions": self.optimum.expansions}
+        # Complete meshes, as Python lists for the step: each node's layer, the layer offsets, whether a
+        # layer has been reached, and its settled count (no reopen check while that is 0).
+        self._layer_list = mesh.layer_of.tolist()
+        self._lptr = mesh.layer_ptr.tolist()
+        self._reached = [True] + [False] * (mesh.num_layers - 1)
+        self._settled_in_layer = [0] * mesh.num_layers
+        self._episode_info = {"num_nodes": v, "optimum_kg": self.optimum_kg,
+                              "optimum_expansions": self.optimum_expansions}
         self.action_space.current_mask = self.frontier
-        return self._obs(), self._info()
+        return self._views()
 
     def step(self, action):
         a = int(action)
@@ -150,27 +159,40 @@ class DijkstraExpansionEnv(gym.Env):
         terminated = a == self._target
         info_extra: dict = {}
         if not terminated:
-            lo, hi = self._indptr[a], self._indptr[a + 1]
-            alt = self.dist[a] + self._w[lo:hi]
-            if self._contiguous:  # complete mesh: the out-neighbours are one slice of the next layer
-                b = int(self._dst[lo]) if hi > lo else 0
-                v = slice(b, b + hi - lo)
-                dist, settled = self.dist[v], self.settled[v]
-                better = alt < dist
-                if settled.any():
-                    self.reopened += int(np.count_nonzero(settled & better))
-                    settled[better] = 0
-                if better.all():  # typical when a layer is first reached: plain slice writes
+            lo = self._indptr[a]
+            if self._contiguous:  # complete mesh: the out-neighbours are all of the next layer
+                la = self._layer_list[a]
+                self._settled_in_layer[la] += 1
+                b, e = self._lptr[la + 1], self._lptr[la + 2]
+                alt = self.dist[a] + self._w[lo:lo + e - b]
+                v = slice(b, e)
+                dist = self.dist[v]
+                if not self._reached[la + 1]:
+                    # The first expansion in a layer reaches the whole next layer at once, so it is
+                    # unreached and unsettled and every finite alt improves it: plain slice writes.
+                    self._reached[la + 1] = True
                     dist[:] = alt
                     self.dist_norm[v] = alt * self._inv_scale
                     self.pred[v] = a
                     self.frontier[v] = 1
                 else:
+                    better = alt < dist
+                    lay = la + 1
+                    if self._settled_in_layer[lay]:
+                        settled = self.settled[v]
+                        reopen = settled.astype(bool) & better
+                        n = int(np.count_nonzero(reopen))
+                        if n:
+                            self.reopened += n
+                            self._settled_in_layer[lay] -= n
+                            settled[reopen] = 0
                     np.copyto(dist, alt, where=better)
                     np.copyto(self.dist_norm[v], alt * self._inv_scale, where=better)
                     np.copyto(self.pred[v], a, where=better)
                     np.copyto(self.frontier[v], 1, where=better)
             else:
+                hi = self._indptr[a + 1]
+                alt = self.dist[a] + self._w[lo:hi]
                 v = self._dst[lo:hi]
                 better = alt < self.dist[v]
                 v, alt = v[better], alt[better]
@@ -183,14 +205,14 @@ class DijkstraExpansionEnv(gym.Env):
         else:
             path = self._path()
             cost = path_cost_kg(self.mesh, path)
-            regret = (cost - self.optimum.cost_kg) / self.optimum.cost_kg if self.optimum.cost_kg > 0 else 0.0
+            regret = (cost - self.optimum_kg) / self.optimum_kg if self.optimum_kg > 0 else 0.0
             penalty = -self.regret_coef * max(regret, 0.0)
             reward += penalty
             info_extra = {"path": path, "path_kg": cost, "regret": regret, "regret_reward": penalty}
         truncated = not terminated and self.steps >= self.max_steps
-        info = self._info()
+        obs, info = self._views()
         info.update(info_extra, step_reward=self.step_reward)
-        return self._obs(), float(reward), bool(terminated), bool(truncated), info
+        return obs, float(reward), bool(terminated), bool(truncated), info
 
     def _invalid(self, a: int):
         allowed = np.flatnonzero(self.frontier)
@@ -198,9 +220,9 @@ class DijkstraExpansionEnv(gym.Env):
                f"{' ...' if allowed.size > 20 else ''} (of {allowed.size})")
         if self.invalid_action == "raise":
             raise InvalidActionError(msg)
-        info = self._info()
+        obs, info = self._views()
         info.update(invalid_action=True, message=msg)
-        return self._obs(), self.invalid_penalty, True, False, info
+        return obs, self.invalid_penalty, True, False, info
 
     def _path(self) -> np.ndarray:
         path = [self.mesh.target]
@@ -209,14 +231,16 @@ class DijkstraExpansionEnv(gym.Env):
         return np.array(path[::-1], dtype=np.int64)
 
     # ------------------------------------------------------------------ views
-    def _obs(self) -> dict:
-        return {"distance": self.dist_norm.copy(), "settled": self.settled.copy(), "frontier": self.frontier.copy(),
-                "node_mask": self.node_mask.copy(), "position": self.position.copy(), "layer": self.layer.copy(),
-                "action_mask": self.frontier.copy()}
-
-    def _info(self) -> dict:
-        return {"action_mask": self.frontier.copy(), "distance_kg": self.dist.copy(), "expansions": self.steps,
+    def _views(self) -> tuple[dict, dict]:
+        """Observation and info, fresh arrays on every call (Gymnasium's checker warns on reused ones);
+        ``info["action_mask"]`` is the observation's own mask array."""
+        mask = self.frontier.copy()
+        obs = {"distance": self.dist_norm.copy(), "settled": self.settled.copy(), "frontier": self.frontier.copy(),
+               "node_mask": self.node_mask.copy(), "position": self.position.copy(), "layer": self.layer.copy(),
+               "action_mask": mask}
+        info = {"action_mask": mask, "distance_kg": self.dist.copy(), "expansions": self.steps,
                 "reopened": self.reopened, **self._episode_info}
+        return obs, info
 
     def action_masks(self) -> np.ndarray:
         """Boolean mask of valid actions (the frontier), as sb3-contrib's MaskablePPO expects."""
@@ -232,7 +256,7 @@ class DijkstraExpansionEnv(gym.Env):
             return (f"step {self.steps}/{self.max_steps}  settled {int(self.settled.sum())}/{v}  "
                     f"frontier {int(self.frontier.sum())}  reached {int(reached.sum())}  "
                     f"target {f'{best:.1f} kg' if np.isfinite(best) else 'unreached'}  "
-                    f"optimum {self.optimum.cost_kg:.1f} kg\n")
+                    f"optimum {self.optimum_kg:.1f} kg\n")
         if self.render_mode == "rgb_array":
             path = self._path() if np.isfinite(self.dist[self.mesh.target]) else None
             return lat_lon_frame(self.mesh.positions, {

@@ -16,7 +16,15 @@ from .mesh import FlightMesh, build_mesh, synthetic_mesh
 from .minfinder import ClassicalMinFinder, MinFinder, MinFound
 from .paper import CATEGORIES, PAPER_ROUTES, PaperRoute, paper_route
 from .routes import Route, Waypoint, load_plan_file, load_route, route_from_plan, route_to_plan
-from .sssp import METHODS, NegativeWeightError, ShortestPath, UnreachableError, shortest_path
+from .sssp import (
+    METHODS,
+    NegativeWeightError,
+    ShortestPath,
+    UnreachableError,
+    dag_distances,
+    dijkstra_expansions,
+    shortest_path,
+)
 from .wind import JetStreamWind, UniformWind, WindField
 
 __all__ = [
@@ -25,5 +33,6 @@ __all__ = [
     "FlightMesh", "build_mesh", "synthetic_mesh", "ClassicalMinFinder", "MinFinder", "MinFound",
     "CATEGORIES", "PAPER_ROUTES", "PaperRoute", "paper_route", "Route", "Waypoint", "load_plan_file",
     "load_route", "route_from_plan", "route_to_plan", "METHODS", "NegativeWeightError", "ShortestPath",
-    "UnreachableError", "shortest_path", "JetStreamWind", "UniformWind", "WindField",
+    "UnreachableError", "shortest_path", "dag_distances", "dijkstra_expansions", "JetStreamWind",
+    "UniformWind", "WindField",
 ]

@@ -7,6 +7,7 @@ Inside: SI units. Edge fuel = fuel flow (kg/s) x time on the edge (s), time = 3-
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from typing import Protocol
 
@@ -34,7 +35,14 @@ CFM56_5B_TSFC_KG_PER_N_S = 0.545 * 0.45359237 / (4.4482216153 * 3600.0)
 IDLE_FUEL_FLOW_KG_S = 2 * 0.104
 
 
-def _check(name: str, value, *, positive: bool = True) -> np.ndarray:
+def _check(name: str, value, *, positive: bool = True) -> np.ndarray | float:
+    if type(value) in (float, int):  # plain numbers skip numpy's reductions (10x cheaper per call)
+        v = float(value)
+        if not math.isfinite(v):
+            raise FuelModelError(f"{name} must be finite, got NaN or infinity in {value!r:.60}")
+        if positive and v <= 0:
+            raise FuelModelError(f"{name} must be > 0, got {v}")
+        return v
     arr = np.asarray(value, dtype=float)
     if not np.all(np.isfinite(arr)):
         raise FuelModelError(f"{name} must be finite, got NaN or infinity in {value!r:.60}")

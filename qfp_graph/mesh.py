@@ -23,6 +23,10 @@ DEFAULT_ALT_STEP_FT = 2_000.0
 MAX_ALT_FT = 41_000.0  # A320 service ceiling (Airbus A320 Aircraft Characteristics)
 
 
+#: FlightMesh's cached arrays that depend on the topology alone (shared by ``_same_topology``)
+TOPOLOGY_CACHE = ("layer_of", "indptr", "edge_layer_ptr")
+
+
 @dataclass(frozen=True, eq=False)
 class FlightMesh:
     """A layered DAG as arrays.
@@ -100,24 +104,26 @@ class FlightMesh:
         """Node id of the destination airport (always V-1)."""
         return self.num_nodes - 1
 
-    @property
+    # Topology-derived arrays: computed once per mesh (read-only) and shared by the meshes
+    # ``_same_topology`` makes, since they depend on the edges alone.
+    @cached_property
     def layer_of(self) -> np.ndarray:
         """(V,) layer index of every node."""
-        return np.repeat(np.arange(self.num_layers), np.diff(self.layer_ptr))
+        return _frozen(np.repeat(np.arange(self.num_layers), np.diff(self.layer_ptr)), np.int64)
 
     @property
     def layer_sizes(self) -> np.ndarray:
         return np.diff(self.layer_ptr)
 
-    @property
+    @cached_property
     def indptr(self) -> np.ndarray:
         """CSR row pointer (V+1,): out-edges of u are ``indptr[u]:indptr[u+1]``."""
-        return np.searchsorted(self.edge_src, np.arange(self.num_nodes + 1))
+        return _frozen(np.searchsorted(self.edge_src, np.arange(self.num_nodes + 1)), np.int64)
 
-    @property
+    @cached_property
     def edge_layer_ptr(self) -> np.ndarray:
         """(L,) edge offsets: edges leaving layer i are ``edge_layer_ptr[i]:edge_layer_ptr[i+1]``."""
-        return np.searchsorted(self.edge_src, self.layer_ptr[:-1]).astype(np.int64)
+        return _frozen(np.searchsorted(self.edge_src, self.layer_ptr[:-1]), np.int64)
 
     @cached_property
     def first_invalid_weight(self) -> int | None:
@@ -151,6 +157,8 @@ class FlightMesh:
                             ("edge_dst", self.edge_dst), ("weights", w), ("route", route), ("idents", tuple(idents)),
                             ("complete", self.complete)):
             object.__setattr__(new, name, value)
+        for name in TOPOLOGY_CACHE:
+            new.__dict__[name] = getattr(self, name)
         return new
 
     def to_networkx(self):
@@ -208,10 +216,14 @@ def complete_edges(layer_ptr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return src, dst
 
 
-def insert_midpoints(route: Route, midpoints: int) -> list[Waypoint]:
-    """Split the longest leg at its great-circle midpoint, ``midpoints`` times (ties: first leg)."""
+def _check_midpoints(midpoints) -> None:
     if isinstance(midpoints, bool) or not isinstance(midpoints, int | np.integer) or midpoints < 0:
         raise MeshError(f"midpoints must be an integer >= 0, got {midpoints!r}")
+
+
+def insert_midpoints(route: Route, midpoints: int) -> list[Waypoint]:
+    """Split the longest leg at its great-circle midpoint, ``midpoints`` times (ties: first leg)."""
+    _check_midpoints(midpoints)
     wps = list(route.waypoints)
     count = 0
     for _ in range(int(midpoints)):
@@ -256,14 +268,14 @@ def build_mesh(
         midpoints = next(
             (r.midpoints for r in PAPER_ROUTES if (r.origin, r.destination) == (route.origin, route.destination)), 0
         )
-    wps = insert_midpoints(route, midpoints)
-    n_layers = len(wps)
+    _check_midpoints(midpoints)
+    c = int(perturbations) + 1
+    base, idents = _route_layers(route, int(midpoints), c)
+    n_layers = base.shape[0]
     if n_layers < 3:
         raise MeshError(f"a mesh needs at least 3 layers (an intermediate one), got {n_layers}")
     rng = np.random.default_rng(seed)
-    base = np.array([[w.lat_deg, w.lon_deg, w.alt_ft] for w in wps])
     inner = base[1:-1]  # (L-2, 3)
-    c = int(perturbations) + 1
     steps = np.array([lat_step_deg, lon_step_deg, alt_step_ft])
     offsets = rng.uniform(-1.0, 1.0, size=(inner.shape[0], c - 1, 3)) * steps
     copies = inner[:, None, :] + np.concatenate([np.zeros((inner.shape[0], 1, 3)), offsets], axis=1)
@@ -273,16 +285,26 @@ def build_mesh(
     positions = np.concatenate([base[:1], copies.reshape(-1, 3), base[-1:]])
     topology = _complete_topology(n_layers, c)
     src, dst = topology.edge_src, topology.edge_dst
-    idents = [wps[0].ident]
-    for w in wps[1:-1]:
-        idents.extend([w.ident] + [f"{w.ident}~{j}" for j in range(1, c)])
-    idents.append(wps[-1].ident)
     from .fuel import PaperCruiseModel, fuel_model, leg_fuel_kg
 
     # Weights from the arrays directly, so the mesh is validated once (not once unweighted, once weighted).
     model = fuel_model(fuel) if isinstance(fuel, str) else fuel or PaperCruiseModel()
     weights = leg_fuel_kg(positions[src], positions[dst], model, wind=wind)
     return topology._same_topology(positions, weights, route, idents)
+
+
+@lru_cache(maxsize=64)
+def _route_layers(route: Route, midpoints: int, width: int) -> tuple[np.ndarray, tuple[str, ...]]:
+    """A route's layer centres ((L, 3) lat_deg, lon_deg, alt_ft; read-only) after inserting midpoints,
+    and the node identifiers of its ``width``-wide mesh; built once per route (an episode's mesh
+    differs from the last only in its perturbations)."""
+    wps = insert_midpoints(route, midpoints)
+    base = _frozen([[w.lat_deg, w.lon_deg, w.alt_ft] for w in wps], float)
+    idents = [wps[0].ident]
+    for w in wps[1:-1]:
+        idents.extend([w.ident] + [f"{w.ident}~{j}" for j in range(1, width)])
+    idents.append(wps[-1].ident)
+    return base, tuple(idents)
 
 
 @lru_cache(maxsize=64)

@@ -58,12 +58,7 @@ def shortest_path(mesh: FlightMesh, method: str = "dag", *, min_finder: MinFinde
         raise SolverError(f"unknown method {method!r}; allowed: {METHODS}")
     if not isinstance(mesh, FlightMesh):
         raise SolverError(f"shortest_path needs a FlightMesh, got {type(mesh).__name__}")
-    w = mesh.weights
-    i = mesh.first_invalid_weight
-    if i is not None:
-        raise NegativeWeightError(
-            f"edge {i} ({mesh.edge_src[i]}->{mesh.edge_dst[i]}) has weight {w[i]}; weights must be >= 0 and not NaN"
-        )
+    _check_weights(mesh)
     if method == "minfinder":
         finder = min_finder if min_finder is not None else ClassicalMinFinder()
         if not callable(getattr(finder, "find_min", None)):
@@ -72,6 +67,38 @@ def shortest_path(mesh: FlightMesh, method: str = "dag", *, min_finder: MinFinde
     if min_finder is not None:
         raise SolverError(f"min_finder is only used by method='minfinder', not {method!r}")
     return {"array": _dijkstra_array, "heap": _dijkstra_heap, "dag": _dag}[method](mesh)
+
+
+def _check_weights(mesh: FlightMesh) -> None:
+    i = mesh.first_invalid_weight
+    if i is not None:
+        raise NegativeWeightError(f"edge {i} ({mesh.edge_src[i]}->{mesh.edge_dst[i]}) has weight "
+                                  f"{mesh.weights[i]}; weights must be >= 0 and not NaN")
+
+
+def dag_distances(mesh: FlightMesh) -> np.ndarray:
+    """(V,) least fuel (kg) from ``mesh.source`` to every node, inf where unreachable: the "dag"
+    method's forward pass alone (no predecessors, no path)."""
+    if not isinstance(mesh, FlightMesh):
+        raise SolverError(f"dag_distances needs a FlightMesh, got {type(mesh).__name__}")
+    _check_weights(mesh)
+    if mesh.complete:
+        return np.concatenate(_complete_layers(mesh))
+    return _general_pass(mesh)
+
+
+def dijkstra_expansions(mesh: FlightMesh, distances_kg=None) -> int:
+    """How many nodes Dijkstra (the "heap" and "array" methods) settles on ``mesh``, from the exact
+    distances (default: :func:`dag_distances`) instead of running it: every node as close as the
+    target or closer. Ties break by node id and the target is the mesh's last node, so every node
+    at the target's distance is settled before it."""
+    d = dag_distances(mesh) if distances_kg is None else np.asarray(distances_kg, dtype=float)
+    if d.shape != (mesh.num_nodes,):
+        raise SolverError(f"distances_kg must have shape ({mesh.num_nodes},), got {d.shape}")
+    dt = d[mesh.target]
+    if not np.isfinite(dt):
+        raise UnreachableError(f"target node {mesh.target} cannot be reached from source node {mesh.source}")
+    return int(np.count_nonzero(d <= dt))
 
 
 def _result(mesh, dist, pred, expansions, method, stats=None, exact=True) -> ShortestPath:
@@ -160,17 +187,23 @@ def _dijkstra_heap(mesh: FlightMesh) -> ShortestPath:
     return _result(mesh, np.array(dist), np.array(pred, dtype=np.int64), expansions, "heap")
 
 
+def _complete_layers(mesh: FlightMesh) -> list[np.ndarray]:
+    """Per layer, the distances of its nodes. Dense min-plus per layer: d_next[k] = min_j d[j] + w(j -> k)."""
+    layers = [np.zeros(1)]
+    cur = layers[0]
+    for block in mesh.layer_blocks:
+        cur = (cur[:, None] + block).min(axis=0)
+        layers.append(cur)
+    return layers
+
+
 def _dag(mesh: FlightMesh) -> ShortestPath:
     if not mesh.complete:
         return _dag_general(mesh)
     blocks = mesh.layer_blocks
-    # Forward pass, dense min-plus per layer: d_next[k] = min_j d[j] + w(j -> k). Only minima
-    # here; predecessors are recovered for the path alone on the way back (one column per layer).
-    layers = [np.zeros(1)]
-    cur = layers[0]
-    for block in blocks:
-        cur = (cur[:, None] + block).min(axis=0)
-        layers.append(cur)
+    # Only minima on the way forward; predecessors are recovered for the path alone on the way
+    # back (one column per layer).
+    layers = _complete_layers(mesh)
     dist = np.concatenate(layers)
     pred = np.full(mesh.num_nodes, -1, dtype=np.int64)
     ptr = mesh.layer_ptr.tolist()
@@ -182,8 +215,9 @@ def _dag(mesh: FlightMesh) -> ShortestPath:
     return _result(mesh, dist, pred, mesh.num_nodes, "dag")
 
 
-def _dag_general(mesh: FlightMesh) -> ShortestPath:
-    dist, pred = _init(mesh)
+def _general_pass(mesh: FlightMesh, pred: np.ndarray | None = None) -> np.ndarray:
+    """Layer-by-layer relaxation of any layered mesh; fills ``pred`` when given."""
+    dist, _ = _init(mesh)
     eptr = np.append(mesh.edge_layer_ptr, mesh.num_edges)
     src, dst, w = mesh.edge_src, mesh.edge_dst, mesh.weights
     for i in range(mesh.num_layers - 1):
@@ -191,9 +225,16 @@ def _dag_general(mesh: FlightMesh) -> ShortestPath:
         s, d = src[lo:hi], dst[lo:hi]
         cand = dist[s] + w[lo:hi]
         np.minimum.at(dist, d, cand)
-        hit = (cand == dist[d]) & np.isfinite(cand)
-        # First edge (in edge order) that attains each minimum: reversed assignment keeps it.
-        pred[d[hit][::-1]] = s[hit][::-1]
+        if pred is not None:
+            hit = (cand == dist[d]) & np.isfinite(cand)
+            # First edge (in edge order) that attains each minimum: reversed assignment keeps it.
+            pred[d[hit][::-1]] = s[hit][::-1]
+    return dist
+
+
+def _dag_general(mesh: FlightMesh) -> ShortestPath:
+    pred = np.full(mesh.num_nodes, -1, dtype=np.int64)
+    dist = _general_pass(mesh, pred)
     return _result(mesh, dist, pred, mesh.num_nodes, "dag")
 
 

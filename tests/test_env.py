@@ -209,3 +209,68 @@ def test_masked_ppo_smoke():
     for when in ("before", "after"):
         assert res[when]["expansions"] >= 9  # at least one node per layer
         assert np.isfinite(res[when]["regret"]) and res[when]["regret"] >= -1e-12
+
+
+class _OneMesh:
+    """A generator that always returns ``mesh`` (the env's generator protocol)."""
+
+    def __init__(self, mesh):
+        self.mesh, self.max_nodes = mesh, mesh.num_nodes
+
+    def __call__(self, rng):
+        return self.mesh
+
+
+def _sparse(mesh, seed):
+    """The same nodes with a random subset of the edges (every node keeps one out-edge)."""
+    from qfp_graph import FlightMesh
+
+    rng = np.random.default_rng(seed)
+    keep = rng.random(mesh.num_edges) < 0.5
+    keep[mesh.indptr[:-2]] = True  # first out-edge of every node but the target
+    return FlightMesh(mesh.positions, mesh.layer_ptr, mesh.edge_src[keep], mesh.edge_dst[keep], mesh.weights[keep])
+
+
+@pytest.mark.parametrize("kind", ["complete", "sparse"])
+@pytest.mark.parametrize("seed", range(4))
+def test_steps_follow_the_label_correcting_reference(paper_meshes, kind, seed):
+    """Random masked play (some minimum picks, mostly random ones, so nodes get reopened) against a
+    plain-Python relaxation of the same rule: settle the pick, lower every out-neighbour that
+    improves, send improved settled nodes back to the frontier."""
+    mesh = paper_meshes["Philadelphia - Boston"]
+    mesh = mesh if kind == "complete" else _sparse(mesh, seed)
+    assert mesh.complete == (kind == "complete")
+    env = gym.make("qfp/DijkstraExpansion-v0", route=_OneMesh(mesh))
+    obs, info = env.reset(seed=seed)
+    out = {}
+    for u, v, w in zip(mesh.edge_src.tolist(), mesh.edge_dst.tolist(), mesh.weights.tolist()):
+        out.setdefault(u, []).append((v, w))
+    dist = [np.inf] * mesh.num_nodes
+    dist[0] = 0.0
+    pred, settled, frontier, reopened = [-1] * mesh.num_nodes, set(), {0}, 0
+    rng = np.random.default_rng(seed)
+    term = False
+    while not term:
+        f = sorted(frontier)
+        a = min(f, key=lambda x: dist[x]) if rng.random() < 0.3 else int(rng.choice(f))
+        obs, _r, term, trunc, info = env.step(a)
+        frontier.discard(a)
+        settled.add(a)
+        if a != mesh.target:
+            for v, w in out.get(a, []):
+                if dist[a] + w < dist[v]:
+                    dist[v], pred[v] = dist[a] + w, a
+                    frontier.add(v)
+                    if v in settled:
+                        settled.discard(v)
+                        reopened += 1
+        assert np.array_equal(info["distance_kg"][: mesh.num_nodes], dist)
+        assert set(np.flatnonzero(obs["frontier"]).tolist()) == frontier
+        assert set(np.flatnonzero(obs["settled"]).tolist()) == settled
+        assert info["reopened"] == reopened and not trunc
+    assert reopened > 0  # the reopen branch ran
+    path = [mesh.target]
+    while path[-1] != 0:
+        path.append(pred[path[-1]])
+    assert info["path"].tolist() == path[::-1]
+    assert info["optimum_expansions"] == shortest_path(mesh, "heap").expansions

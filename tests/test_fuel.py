@@ -89,6 +89,8 @@ def test_edge_fuel_on_mesh_is_positive(nyc_chicago):
         ({"mass_kg": float("nan")}, "mass_kg must be finite"),
         ({"tas_ms": 0.0}, "tas_ms must be > 0"),
         ({"tas_ms": -5.0}, "tas_ms must be > 0"),
+        ({"mass_kg": np.array([64_000.0, -1.0])}, "mass_kg must be > 0, got -1.0"),  # arrays: numpy's checks
+        ({"tas_ms": np.array([np.inf])}, "tas_ms must be finite"),
     ],
 )
 @pytest.mark.parametrize("model", [PaperCruiseModel(), OPENAP], ids=repr)

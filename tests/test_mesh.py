@@ -93,6 +93,21 @@ def test_with_weights_keeps_topology(nyc_chicago):
         nyc_chicago.with_weights(w[:-1])
 
 
+def test_topology_arrays_are_shared_between_episodes_and_right(nyc_chicago):
+    """Meshes of one shape share their (read-only) topology-derived arrays; the values are what
+    the edges say, recomputed here without the cache."""
+    route = nyc_chicago.route
+    a, b = build_mesh(route, midpoints=7, seed=1), build_mesh(route, midpoints=7, seed=2)
+    assert not np.array_equal(a.positions, b.positions) and a.idents == b.idents == nyc_chicago.idents
+    for name in ("layer_of", "indptr", "edge_layer_ptr"):
+        assert getattr(a, name) is getattr(b, name) and not getattr(a, name).flags.writeable
+    src = a.edge_src
+    assert np.array_equal(a.indptr, [np.count_nonzero(src < u) for u in range(a.num_nodes + 1)])
+    assert np.array_equal(a.layer_of, [int(np.searchsorted(a.layer_ptr, u, side="right")) - 1
+                                       for u in range(a.num_nodes)])
+    assert np.array_equal(a.edge_layer_ptr, [np.count_nonzero(a.layer_of[src] < i) for i in range(a.num_layers)])
+
+
 def test_arrays_are_read_only(nyc_chicago):
     with pytest.raises(ValueError):
         nyc_chicago.weights[0] = 1.0

@@ -4,7 +4,15 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from qfp_graph import METHODS, NegativeWeightError, SolverError, UnreachableError, shortest_path
+from qfp_graph import (
+    METHODS,
+    NegativeWeightError,
+    SolverError,
+    UnreachableError,
+    dag_distances,
+    dijkstra_expansions,
+    shortest_path,
+)
 from qfp_graph.minfinder import ClassicalMinFinder, MinFound
 from tests.strategies import layered_meshes
 
@@ -52,6 +60,35 @@ def test_dag_distances_equal_scipy(mesh):
     ref = dijkstra(mesh.to_csr(), indices=mesh.source)
     res = shortest_path(mesh, "dag")
     np.testing.assert_allclose(res.distances_kg, ref, rtol=1e-12)
+
+
+@given(layered_meshes())
+@settings(max_examples=150, deadline=None)
+def test_forward_pass_and_expansion_count_match_the_solvers(mesh):
+    """dag_distances against scipy on any layered mesh (inf where unreachable); the expansion count
+    computed from them against Dijkstra actually run (integer weights: ties and zeros are common)."""
+    from scipy.sparse.csgraph import dijkstra
+
+    d = dag_distances(mesh)
+    np.testing.assert_allclose(d, dijkstra(mesh.to_csr(), indices=mesh.source), rtol=1e-12)
+    if not np.isfinite(d[mesh.target]):
+        with pytest.raises(UnreachableError, match="cannot be reached"):
+            dijkstra_expansions(mesh)
+        return
+    n = dijkstra_expansions(mesh)
+    assert n == shortest_path(mesh, "heap").expansions == shortest_path(mesh, "array").expansions
+    assert n == dijkstra_expansions(mesh, d)
+
+
+def test_forward_pass_errors(nyc_chicago):
+    with pytest.raises(SolverError, match="dag_distances needs a FlightMesh"):
+        dag_distances("KJFK-KORD")
+    with pytest.raises(SolverError, match=r"distances_kg must have shape \(128,\)"):
+        dijkstra_expansions(nyc_chicago, np.zeros(3))
+    w = nyc_chicago.weights.copy()
+    w[2] = np.nan
+    with pytest.raises(NegativeWeightError, match="edge 2"):
+        dag_distances(nyc_chicago.with_weights(w))
 
 
 def test_negative_and_nan_weights(nyc_chicago):

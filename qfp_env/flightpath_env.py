@@ -18,6 +18,7 @@ import numpy as np
 from gymnasium import spaces
 
 from qfp_graph import shortest_path
+from qfp_graph.units import A320_CEILING_FT
 
 from .dijkstra_env import INVALID_POLICIES, MaskedDiscrete
 from .errors import EnvConfigError, InvalidActionError
@@ -44,7 +45,7 @@ class FlightPathEnv(gym.Env):
         w = int(self.generator.max_width)
         self.width = w
         lo3 = np.array([-90.0, -180.0, 0.0], np.float32)
-        hi3 = np.array([90.0, 180.0, 60_000.0], np.float32)
+        hi3 = np.array([90.0, 180.0, A320_CEILING_FT], np.float32)
         self.observation_space = spaces.Dict({
             "position": spaces.Box(lo3, hi3, (3,), np.float32),
             "progress": spaces.Box(0.0, 1.0, (1,), np.float32),

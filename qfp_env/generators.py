@@ -11,17 +11,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from qfp_graph import (
-    PAPER_ROUTES,
-    FlightMesh,
-    JetStreamWind,
-    UniformWind,
-    build_mesh,
-    load_route,
-    paper_route,
-)
+from qfp_graph import PAPER_ROUTES, FlightMesh, JetStreamWind, UniformWind, build_mesh, load_route
 from qfp_graph.errors import QfpGraphError
+from qfp_graph.limits import check_int, check_mesh_size
 from qfp_graph.mesh import insert_midpoints
+from qfp_graph.paper import route_spec
 from qfp_graph.routes import Route
 
 from .errors import EnvConfigError
@@ -54,35 +48,22 @@ class WindSampler:
         return JetStreamWind(peak_kt=float(rng.uniform(0, self.max_kt)), core_lat_deg=float(rng.uniform(30, 55)))
 
 
-def _check_perturbations(perturbations) -> int:
-    if isinstance(perturbations, bool) or not isinstance(perturbations, int | np.integer) or perturbations < 0:
-        raise EnvConfigError(f"perturbations must be an integer >= 0, got {perturbations!r}")
-    return int(perturbations)
-
-
 class FixedRoute:
     """One route ("New York - Chicago" or "KJFK-KORD"), perturbed anew each episode."""
 
     def __init__(self, route: str = "New York - Chicago", *, perturbations: int = 5, wind: WindSampler | None = None,
                  waypoints: int | None = None, midpoints: int | None = None) -> None:
-        self.perturbations = _check_perturbations(perturbations)
+        self.perturbations = check_int("perturbations", perturbations, 0, error=EnvConfigError)
         try:
-            pr = paper_route(route)
-            self.origin, self.destination = pr.origin, pr.destination
-            self.waypoints = pr.waypoints if waypoints is None else waypoints
-            self.midpoints = pr.midpoints if midpoints is None else midpoints
-        except QfpGraphError:
-            parts = [p.strip() for p in route.split("-")]
-            if len(parts) != 2 or not all(len(p) == 4 and p.isalnum() for p in parts):
-                raise EnvConfigError(f"unknown route {route!r}: give a paper route name or 'ORIG-DEST' ICAO codes; "
-                                     f"paper routes: {[r.name for r in PAPER_ROUTES]}") from None
-            self.origin, self.destination = parts[0].strip().upper(), parts[1].strip().upper()
-            self.waypoints, self.midpoints = waypoints, 0 if midpoints is None else midpoints
-        try:
+            spec = route_spec(route)
+            self.origin, self.destination = spec.origin, spec.destination
+            self.waypoints = spec.waypoints if waypoints is None else waypoints
+            self.midpoints = spec.midpoints if midpoints is None else midpoints
             self._route = _route(self.origin, self.destination, self.waypoints)
             # Midpoints do not depend on the episode: insert them once, mesh with midpoints=0.
             self._layers = Route(self._route.origin, self._route.destination,
                                  tuple(insert_midpoints(self._route, self.midpoints)))
+            check_mesh_size(len(self._layers.waypoints), self.perturbations + 1)
         except QfpGraphError as exc:
             raise EnvConfigError(f"route {route!r}: {exc}") from None
         self.wind = wind or WindSampler()

@@ -15,11 +15,10 @@ import numpy as np
 
 from .atmosphere import isa_density_kg_m3
 from .errors import FuelModelError
-from .geo import FT_TO_M, KT_TO_MS, great_circle_m, initial_bearing_deg
+from .geo import great_circle_m, initial_bearing_deg
+from .units import FT_TO_M, G_M_S2, HOUR_S, KT_TO_MS, LB_TO_KG, LBF_TO_N, MPH_TO_MS
 from .wind import WindField, ground_speed_ms
 
-G_M_S2 = 9.80665
-MPH_TO_MS = 0.44704
 # Paper Table II: A320 / CFM56-5B4.
 A320_MTOW_KG = 77_000.0
 A320_MLW_KG = 64_500.0
@@ -29,7 +28,7 @@ A320_S_M2 = 122.6
 #: Mid-way between MTOW and MLW: the default constant cruise mass (kg).
 DEFAULT_MASS_KG = (A320_MTOW_KG + A320_MLW_KG) / 2.0
 #: CFM56-5B cruise TSFC 0.545 lb/(lbf h) (CFM56 family specifications), in kg/(N s).
-CFM56_5B_TSFC_KG_PER_N_S = 0.545 * 0.45359237 / (4.4482216153 * 3600.0)
+CFM56_5B_TSFC_KG_PER_N_S = 0.545 * LB_TO_KG / (LBF_TO_N * HOUR_S)
 #: Floor of the paper model's fuel flow: two engines at ICAO idle, 0.104 kg/s each
 #: (ICAO Aircraft Engine Emissions Databank, CFM56-5B4/P idle fuel flow).
 IDLE_FUEL_FLOW_KG_S = 2 * 0.104

@@ -5,9 +5,8 @@ from __future__ import annotations
 import numpy as np
 
 EARTH_RADIUS_M = 6_371_008.8  # mean Earth radius (IUGG)
-FT_TO_M = 0.3048
-NM_TO_M = 1852.0
-KT_TO_MS = NM_TO_M / 3600.0
+#: Metres per degree of latitude (and of longitude at the equator) on that sphere.
+M_PER_DEG_LAT = EARTH_RADIUS_M * np.pi / 180.0
 
 
 def great_circle_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg) -> np.ndarray:

@@ -13,14 +13,16 @@ from functools import cached_property, lru_cache
 import numpy as np
 
 from .errors import MeshError
-from .geo import great_circle_m, intermediate_points
+from .fuel import PaperCruiseModel, fuel_model, leg_fuel_kg
+from .geo import M_PER_DEG_LAT, great_circle_m, intermediate_points
+from .limits import MAX_LAYERS, check_int, check_mesh_size
 from .routes import Route, Waypoint
+from .units import A320_CEILING_FT
 
 #: Default perturbation steps (the "granularity" of the paper's perturbation).
 DEFAULT_LAT_STEP_DEG = 0.2
 DEFAULT_LON_STEP_DEG = 0.2
 DEFAULT_ALT_STEP_FT = 2_000.0
-MAX_ALT_FT = 41_000.0  # A320 service ceiling (Airbus A320 Aircraft Characteristics)
 
 
 #: FlightMesh's cached arrays that depend on the topology alone (shared by ``_same_topology``)
@@ -216,14 +218,9 @@ def complete_edges(layer_ptr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return src, dst
 
 
-def _check_midpoints(midpoints) -> None:
-    if isinstance(midpoints, bool) or not isinstance(midpoints, int | np.integer) or midpoints < 0:
-        raise MeshError(f"midpoints must be an integer >= 0, got {midpoints!r}")
-
-
 def insert_midpoints(route: Route, midpoints: int) -> list[Waypoint]:
     """Split the longest leg at its great-circle midpoint, ``midpoints`` times (ties: first leg)."""
-    _check_midpoints(midpoints)
+    midpoints = check_int("midpoints", midpoints, 0, MAX_LAYERS - len(route.waypoints), MeshError)
     wps = list(route.waypoints)
     count = 0
     for _ in range(int(midpoints)):
@@ -242,7 +239,7 @@ def build_mesh(
     route: Route,
     *,
     perturbations: int = 5,
-    midpoints: int | None = None,
+    midpoints: int = 0,
     lat_step_deg: float = DEFAULT_LAT_STEP_DEG,
     lon_step_deg: float = DEFAULT_LON_STEP_DEG,
     alt_step_ft: float = DEFAULT_ALT_STEP_FT,
@@ -252,25 +249,20 @@ def build_mesh(
 ) -> FlightMesh:
     """Mesh a route and weight every edge with kg of fuel.
 
-    midpoints: how many to insert (None: the paper's count for a paper route, else 0).
-    Perturbed copy j of a node is offset by ``step * u`` with u uniform in [-1, 1] per axis,
-    drawn from ``seed``; altitudes are clipped to [0, 41 000] ft.
+    midpoints: how many to insert (the paper's count for its routes is ``PaperRoute.midpoints``;
+    :meth:`qfp_graph.paper.PaperRoute.mesh` passes it). Perturbed copy j of a node is offset by
+    ``step * u`` with u uniform in [-1, 1] per axis, drawn from ``seed``; altitudes are clipped to
+    [0, A320_CEILING_FT] ft. Sizes are checked (:mod:`qfp_graph.limits`) before anything is built.
     fuel: a fuel model (default :class:`qfp_graph.fuel.PaperCruiseModel`); wind: a wind field or None.
     """
-    if isinstance(perturbations, bool) or not isinstance(perturbations, int | np.integer) or perturbations < 0:
-        raise MeshError(f"perturbations must be an integer >= 0, got {perturbations!r}")
+    perturbations = check_int("perturbations", perturbations, 0, error=MeshError)
+    midpoints = check_int("midpoints", midpoints, 0, error=MeshError)
+    check_mesh_size(len(route.waypoints) + midpoints, perturbations + 1)
     for name, v in (("lat_step_deg", lat_step_deg), ("lon_step_deg", lon_step_deg), ("alt_step_ft", alt_step_ft)):
         if not np.isfinite(v) or v < 0:
             raise MeshError(f"{name} must be a finite number >= 0, got {v!r}")
-    if midpoints is None:
-        from .paper import PAPER_ROUTES
-
-        midpoints = next(
-            (r.midpoints for r in PAPER_ROUTES if (r.origin, r.destination) == (route.origin, route.destination)), 0
-        )
-    _check_midpoints(midpoints)
-    c = int(perturbations) + 1
-    base, idents = _route_layers(route, int(midpoints), c)
+    c = perturbations + 1
+    base, idents = _route_layers(route, midpoints, c)
     n_layers = base.shape[0]
     if n_layers < 3:
         raise MeshError(f"a mesh needs at least 3 layers (an intermediate one), got {n_layers}")
@@ -281,12 +273,10 @@ def build_mesh(
     copies = inner[:, None, :] + np.concatenate([np.zeros((inner.shape[0], 1, 3)), offsets], axis=1)
     copies[..., 0] = np.clip(copies[..., 0], -90.0, 90.0)
     copies[..., 1] = (copies[..., 1] + 180.0) % 360.0 - 180.0
-    copies[..., 2] = np.clip(copies[..., 2], 0.0, MAX_ALT_FT)
+    copies[..., 2] = np.clip(copies[..., 2], 0.0, A320_CEILING_FT)
     positions = np.concatenate([base[:1], copies.reshape(-1, 3), base[-1:]])
     topology = _complete_topology(n_layers, c)
     src, dst = topology.edge_src, topology.edge_dst
-    from .fuel import PaperCruiseModel, fuel_model, leg_fuel_kg
-
     # Weights from the arrays directly, so the mesh is validated once (not once unweighted, once weighted).
     model = fuel_model(fuel) if isinstance(fuel, str) else fuel or PaperCruiseModel()
     weights = leg_fuel_kg(positions[src], positions[dst], model, wind=wind)
@@ -325,9 +315,10 @@ def synthetic_mesh(
     Route: a straight eastbound line of ``layers`` points 5 km apart at FL350 from
     (lat0_deg, lon0_deg); perturbations = width - 1.
     """
-    if layers < 3 or width < 1:
-        raise MeshError(f"synthetic_mesh needs layers >= 3 and width >= 1, got {layers}, {width}")
-    lon = lon0_deg + np.arange(layers) * 5_000.0 / (111_320.0 * np.cos(np.radians(lat0_deg)))
+    layers = check_int("layers", layers, 3, MAX_LAYERS, MeshError)
+    width = check_int("width", width, 1, error=MeshError)
+    check_mesh_size(layers, width)
+    lon = lon0_deg + np.arange(layers) * 5_000.0 / (M_PER_DEG_LAT * np.cos(np.radians(lat0_deg)))
     wps = tuple(
         Waypoint(f"S{i:05d}", lat0_deg, float((x + 180.0) % 360.0 - 180.0), 35_000.0 if 0 < i < layers - 1 else 0.0,
                  "airport" if i in (0, layers - 1) else "gc")

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .geo import great_circle_m
+from .geo import M_PER_DEG_LAT, great_circle_m
 
 
 @dataclass(frozen=True)
@@ -52,7 +52,7 @@ def fixes() -> FixTable:
 def nearest_fixes(lat_deg: float, lon_deg: float, radius_m: float) -> list[tuple[str, float, float, float]]:
     """Fixes within radius_m of a point, nearest first: (ident, lat_deg, lon_deg, distance_m)."""
     table = fixes()
-    box = radius_m / 111_000.0 + 0.01
+    box = radius_m / M_PER_DEG_LAT + 0.01
     cos_lat = max(np.cos(np.radians(lat_deg)), 0.05)
     sel = (np.abs(table.lat_deg - lat_deg) <= box) & (
         np.abs(((table.lon_deg - lon_deg + 180.0) % 360.0) - 180.0) <= box / cos_lat

@@ -19,8 +19,10 @@ import numpy as np
 
 from .airports import Airport, airport
 from .errors import RouteError
-from .geo import NM_TO_M, great_circle_m, intermediate_points
+from .geo import great_circle_m, intermediate_points
+from .limits import MAX_WAYPOINTS, check_int
 from .navdata import nearest_fixes
+from .units import A320_CEILING_FT, NM_TO_M
 
 #: Altitude-profile defaults: cruise flight level 350 (35 000 ft), climb and descent gradients.
 DEFAULT_CRUISE_ALT_FT = 35_000.0
@@ -53,8 +55,9 @@ class Waypoint:
             raise RouteError(f"waypoint {self.ident!r}: lat_deg must be in [-90, 90], got {self.lat_deg}")
         if not -180.0 <= self.lon_deg <= 180.0:
             raise RouteError(f"waypoint {self.ident!r}: lon_deg must be in [-180, 180], got {self.lon_deg}")
-        if not -2_000.0 <= self.alt_ft <= 60_000.0:
-            raise RouteError(f"waypoint {self.ident!r}: alt_ft must be in [-2000, 60000], got {self.alt_ft}")
+        if not -2_000.0 <= self.alt_ft <= A320_CEILING_FT:
+            raise RouteError(f"waypoint {self.ident!r}: alt_ft must be in [-2000, {A320_CEILING_FT:.0f}] "
+                             f"(the A320's ceiling), got {self.alt_ft}")
         if self.kind not in WAYPOINT_KINDS:
             raise RouteError(f"waypoint {self.ident!r}: kind must be one of {WAYPOINT_KINDS}, got {self.kind!r}")
 
@@ -116,13 +119,9 @@ def altitude_profile_ft(
     return np.minimum(np.minimum(climb, descent), cruise_alt_ft)
 
 
-def default_waypoint_count(origin: str, destination: str, distance_km: float) -> int:
-    """The paper's count where the pair is one of its routes, else one waypoint per ~150 km."""
-    from .paper import PAPER_ROUTES
-
-    for r in PAPER_ROUTES:
-        if (r.origin, r.destination) == (origin, destination):
-            return r.waypoints
+def default_waypoint_count(distance_km: float) -> int:
+    """One waypoint per ~150 km, airports included, between 3 and 200. (The paper's own counts are
+    ``PaperRoute.waypoints``, passed by the code that reproduces it.)"""
     return int(min(200, max(3, round(distance_km / 150.0) + 1)))
 
 
@@ -138,7 +137,7 @@ def load_route(
 ) -> Route:
     """Build a route between two airports given by ICAO code.
 
-    ``waypoints`` is the total count including both airports (None: see
+    ``waypoints`` is the total count including both airports, at most ``MAX_WAYPOINTS`` (None:
     :func:`default_waypoint_count`). ``source`` is ``"offline"`` (great circle snapped to real
     fixes) or ``"plan"`` (read ``plan_file``, a Flight Plan Database JSON plan). A great-circle
     point is snapped to the nearest unused fix within ``snap_radius_fraction`` of the waypoint
@@ -159,13 +158,13 @@ def load_route(
                 f"plan file {plan_file} is {route.origin}-{route.destination}, not {a.icao}-{b.icao}"
             )
         return route
-    if not math.isfinite(cruise_alt_ft) or not 1_000.0 <= cruise_alt_ft <= 45_000.0:
-        raise RouteError(f"cruise_alt_ft must be in [1000, 45000] ft, got {cruise_alt_ft}")
+    if not math.isfinite(cruise_alt_ft) or not 1_000.0 <= cruise_alt_ft <= A320_CEILING_FT:
+        raise RouteError(f"cruise_alt_ft must be in [1000, {A320_CEILING_FT:.0f}] ft (the A320's ceiling), "
+                         f"got {cruise_alt_ft}")
     total_m = float(great_circle_m(a.lat_deg, a.lon_deg, b.lat_deg, b.lon_deg))
-    n = default_waypoint_count(a.icao, b.icao, total_m / 1000.0) if waypoints is None else waypoints
-    if isinstance(n, bool) or not isinstance(n, int | np.integer) or n < 2:
-        raise RouteError(f"waypoints must be an integer >= 2 (the two airports included), got {waypoints!r}")
-    return _offline_route(a, b, int(n), total_m, cruise_alt_ft, snap_radius_fraction)
+    n = default_waypoint_count(total_m / 1000.0) if waypoints is None else waypoints
+    n = check_int("waypoints (the two airports included)", n, 2, MAX_WAYPOINTS, RouteError)
+    return _offline_route(a, b, n, total_m, cruise_alt_ft, snap_radius_fraction)
 
 
 def _offline_route(a: Airport, b: Airport, n: int, total_m: float, cruise_alt_ft: float, snap: float) -> Route:

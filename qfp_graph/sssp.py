@@ -1,19 +1,21 @@
-"""Single-source shortest paths on a FlightMesh: plain functions, one result type.
+"""Single-source shortest paths on a FlightMesh: plain functions over one relaxation kernel
+(:mod:`qfp_graph.kernel`), one result type.
 
 Methods: ``"array"`` (Dijkstra, unsorted-array queue: the paper's O(V^2) baseline),
-``"heap"`` (Dijkstra, binary heap), ``"dag"`` (layer-by-layer min-plus relaxation in numpy:
-the paper's "parallel weight update"), ``"minfinder"`` (Dijkstra whose extract-min is any
+``"heap"`` (Dijkstra, binary heap), ``"dag"`` (every node relaxed once in topological order, one
+compiled streaming pass over the edges: the paper's "parallel weight update"), ``"minfinder"`` (Dijkstra whose extract-min is any
 :class:`~qfp_graph.minfinder.MinFinder`, e.g. quantum minimum finding).
 """
 
 from __future__ import annotations
 
-import heapq
 from dataclasses import dataclass, field
 
 import numpy as np
 
+from . import kernel
 from .errors import SolverError
+from .kernel import new_state, path_from_pred, relax
 from .mesh import FlightMesh
 from .minfinder import ClassicalMinFinder, MinFinder
 
@@ -82,9 +84,7 @@ def dag_distances(mesh: FlightMesh) -> np.ndarray:
     if not isinstance(mesh, FlightMesh):
         raise SolverError(f"dag_distances needs a FlightMesh, got {type(mesh).__name__}")
     _check_weights(mesh)
-    if mesh.complete:
-        return np.concatenate(_complete_layers(mesh))
-    return _general_pass(mesh)
+    return _dag_state(mesh)[0]
 
 
 def dijkstra_expansions(mesh: FlightMesh, distances_kg=None) -> int:
@@ -105,10 +105,7 @@ def _result(mesh, dist, pred, expansions, method, stats=None, exact=True) -> Sho
     t = mesh.target
     if not np.isfinite(dist[t]):
         raise UnreachableError(f"target node {t} cannot be reached from source node {mesh.source}")
-    path = [t]
-    while path[-1] != mesh.source:
-        path.append(int(pred[path[-1]]))
-    nodes = np.array(path[::-1], dtype=np.int64)
+    nodes = path_from_pred(pred, mesh.source, t)
     # After a non-minimum extraction, predecessors may have improved since dist[t] was set:
     # the predecessor chain is then a real path at most dist[t]; report its own cost.
     cost = float(dist[t]) if exact else path_cost_kg(mesh, nodes)
@@ -127,124 +124,40 @@ def path_cost_kg(mesh: FlightMesh, path) -> float:
     return total
 
 
-def _init(mesh):
-    dist = np.full(mesh.num_nodes, np.inf)
-    dist[mesh.source] = 0.0
-    return dist, np.full(mesh.num_nodes, -1, dtype=np.int64)
+def _csr(mesh: FlightMesh):
+    return mesh.indptr, mesh.edge_dst, mesh.weights
 
 
 def _dijkstra_array(mesh: FlightMesh) -> ShortestPath:
-    dist, pred = _init(mesh)
-    key = dist.copy()  # dist of unsettled nodes, inf once settled
-    indptr, dst, w = mesh.indptr, mesh.edge_dst, mesh.weights
-    expansions = 0
-    while True:
-        u = int(np.argmin(key))
-        if not np.isfinite(key[u]):
-            break
-        key[u] = np.inf
-        expansions += 1
-        if u == mesh.target:
-            break
-        lo, hi = indptr[u], indptr[u + 1]
-        v = dst[lo:hi]
-        alt = dist[u] + w[lo:hi]
-        better = alt < dist[v]
-        v, alt = v[better], alt[better]
-        dist[v] = alt
-        key[v] = alt
-        pred[v] = u
-    return _result(mesh, dist, pred, expansions, "array")
+    state = new_state(mesh.num_nodes, mesh.source)
+    expansions = kernel.dijkstra_array(*_csr(mesh), *state, mesh.target)
+    return _result(mesh, state[0], state[1], expansions, "array")
 
 
 def _dijkstra_heap(mesh: FlightMesh) -> ShortestPath:
-    n = mesh.num_nodes
-    indptr = mesh.indptr.tolist()
-    dst = mesh.edge_dst.tolist()
-    w = mesh.weights.tolist()
-    dist = [float("inf")] * n
-    pred = [-1] * n
-    done = [False] * n
-    s, t = mesh.source, mesh.target
-    dist[s] = 0.0
-    heap = [(0.0, s)]
-    expansions = 0
-    while heap:
-        d, u = heapq.heappop(heap)
-        if done[u]:
-            continue
-        done[u] = True
-        expansions += 1
-        if u == t:
-            break
-        for e in range(indptr[u], indptr[u + 1]):
-            v = dst[e]
-            alt = d + w[e]
-            if alt < dist[v]:
-                dist[v] = alt
-                pred[v] = u
-                heapq.heappush(heap, (alt, v))
-    return _result(mesh, np.array(dist), np.array(pred, dtype=np.int64), expansions, "heap")
+    state = new_state(mesh.num_nodes, mesh.source)
+    expansions = kernel.dijkstra_heap(*_csr(mesh), *state, mesh.target)
+    return _result(mesh, state[0], state[1], expansions, "heap")
 
 
-def _complete_layers(mesh: FlightMesh) -> list[np.ndarray]:
-    """Per layer, the distances of its nodes. Dense min-plus per layer: d_next[k] = min_j d[j] + w(j -> k)."""
-    layers = [np.zeros(1)]
-    cur = layers[0]
-    for block in mesh.layer_blocks:
-        cur = (cur[:, None] + block).min(axis=0)
-        layers.append(cur)
-    return layers
+def _dag_state(mesh: FlightMesh):
+    state = new_state(mesh.num_nodes, mesh.source)
+    if mesh.complete:
+        kernel.dag_pass_complete(mesh.indptr, mesh.weights, state[0], state[1], mesh.layer_ptr)
+    else:
+        kernel.dag_pass(*_csr(mesh), *state)
+    return state
 
 
 def _dag(mesh: FlightMesh) -> ShortestPath:
-    if not mesh.complete:
-        return _dag_general(mesh)
-    blocks = mesh.layer_blocks
-    # Only minima on the way forward; predecessors are recovered for the path alone on the way
-    # back (one column per layer).
-    layers = _complete_layers(mesh)
-    dist = np.concatenate(layers)
-    pred = np.full(mesh.num_nodes, -1, dtype=np.int64)
-    ptr = mesh.layer_ptr.tolist()
-    v = mesh.target
-    for i in range(len(blocks) - 1, -1, -1):
-        u = ptr[i] + int((layers[i] + blocks[i][:, v - ptr[i + 1]]).argmin())
-        pred[v] = u
-        v = u
-    return _result(mesh, dist, pred, mesh.num_nodes, "dag")
-
-
-def _general_pass(mesh: FlightMesh, pred: np.ndarray | None = None) -> np.ndarray:
-    """Layer-by-layer relaxation of any layered mesh; fills ``pred`` when given."""
-    dist, _ = _init(mesh)
-    eptr = np.append(mesh.edge_layer_ptr, mesh.num_edges)
-    src, dst, w = mesh.edge_src, mesh.edge_dst, mesh.weights
-    for i in range(mesh.num_layers - 1):
-        lo, hi = eptr[i], eptr[i + 1]
-        s, d = src[lo:hi], dst[lo:hi]
-        cand = dist[s] + w[lo:hi]
-        np.minimum.at(dist, d, cand)
-        if pred is not None:
-            hit = (cand == dist[d]) & np.isfinite(cand)
-            # First edge (in edge order) that attains each minimum: reversed assignment keeps it.
-            pred[d[hit][::-1]] = s[hit][::-1]
-    return dist
-
-
-def _dag_general(mesh: FlightMesh) -> ShortestPath:
-    pred = np.full(mesh.num_nodes, -1, dtype=np.int64)
-    dist = _general_pass(mesh, pred)
+    dist, pred, *_ = _dag_state(mesh)
     return _result(mesh, dist, pred, mesh.num_nodes, "dag")
 
 
 def _dijkstra_minfinder(mesh: FlightMesh, finder: MinFinder) -> ShortestPath:
-    dist, pred = _init(mesh)
-    frontier = np.zeros(mesh.num_nodes, dtype=bool)
-    frontier[mesh.source] = True
-    indptr, dst, w = mesh.indptr, mesh.edge_dst, mesh.weights
+    dist, pred, frontier, settled, improved = new_state(mesh.num_nodes, mesh.source)
+    csr = _csr(mesh)
     stats: dict[str, float] = {"non_minimum_extractions": 0, "reopened": 0}
-    settled = np.zeros(mesh.num_nodes, dtype=bool)
     expansions = 0
     while True:
         cand = np.flatnonzero(frontier)
@@ -260,21 +173,11 @@ def _dijkstra_minfinder(mesh: FlightMesh, finder: MinFinder) -> ShortestPath:
         if values[k] > values.min():
             stats["non_minimum_extractions"] += 1
         u = int(cand[k])
-        frontier[u] = False
-        settled[u] = True
+        frontier[u] = 0
+        settled[u] = 1
         expansions += 1
         if u == mesh.target:
             break
-        lo, hi = indptr[u], indptr[u + 1]
-        v = dst[lo:hi]
-        alt = dist[u] + w[lo:hi]
-        better = alt < dist[v]
-        v, alt = v[better], alt[better]
-        # A settled node can improve only after a non-minimum extraction: reopen it (label-correcting).
-        stats["reopened"] += int(np.count_nonzero(settled[v]))
-        settled[v] = False
-        dist[v] = alt
-        pred[v] = u
-        frontier[v] = True
+        stats["reopened"] += relax(u, *csr, dist, pred, frontier, settled, improved)[1]
     exact = stats["non_minimum_extractions"] == 0
     return _result(mesh, dist, pred, expansions, "minfinder", stats, exact)

@@ -8,7 +8,7 @@ from typing import Protocol
 import numpy as np
 
 from .errors import FuelModelError
-from .geo import KT_TO_MS
+from .units import KT_TO_MS
 
 
 class WindField(Protocol):

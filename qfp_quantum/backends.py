@@ -21,12 +21,32 @@ from functools import lru_cache
 
 import numpy as np
 
+from .emit import emit
 from .errors import CapacityError, QuantumError
+from .extras import require
+from .gates import GATES
 from .ir import Circuit
 
 BACKENDS = ("emulator", "cirq", "cirq-dm", "qsim", "qiskit-aer", "qiskit-aer-dm", "braket-sv", "braket-dm")
 DENSITY_MATRIX = {"cirq-dm", "qiskit-aer-dm", "braket-dm"}
+#: backend -> the module it runs on (each from the ``quantum`` extra)
+NEEDS = {"cirq": "cirq", "cirq-dm": "cirq", "qsim": "qsimcirq", "qiskit-aer": "qiskit_aer", "qiskit-aer-dm": "qiskit_aer",
+         "braket-sv": "braket.devices", "braket-dm": "braket.devices"}
 MAX_DM_QUBITS = 12
+#: Shots per circuit. Simulators hold every shot's outcome (Cirq: shots x qubits bytes; the emulator
+#: and Braket path: 8 bytes a shot) before counting, so 10^7 shots take up to about 0.3 GiB.
+MAX_SHOTS = 10_000_000
+BYTES_PER_SHOT = 32
+
+
+def check_shots(shots) -> int:
+    """``shots`` as an int in [1, MAX_SHOTS], or a QuantumError naming the limit and the memory."""
+    if isinstance(shots, bool) or not isinstance(shots, int | np.integer) or shots < 1:
+        raise QuantumError(f"shots must be an integer >= 1, got {shots!r}")
+    if shots > MAX_SHOTS:
+        raise QuantumError(f"shots={shots:,} would hold about {shots * BYTES_PER_SHOT / 2**30:.1f} GiB of outcomes; "
+                           f"the limit is {MAX_SHOTS:,} shots per circuit (run several circuits for more)")
+    return int(shots)
 
 
 def _memory_bytes() -> int:
@@ -54,8 +74,7 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
     """Counts per measured outcome (int), summing to ``shots``."""
     if backend not in BACKENDS:
         raise QuantumError(f"unknown backend {backend!r}; allowed: {BACKENDS}")
-    if isinstance(shots, bool) or not isinstance(shots, int | np.integer) or shots < 1:
-        raise QuantumError(f"shots must be an integer >= 1, got {shots!r}")
+    shots = check_shots(shots)
     if not circuit.measured_clbits:
         raise QuantumError("circuit measures nothing; build it with measure=True")
     check_capacity(circuit.num_qubits, backend)
@@ -65,6 +84,7 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
             raise QuantumError("the emulator runs Grover rounds only (a circuit from grover_round / GroverTemplate)")
         return emulate_counts(m["n_qubits_index"], m["marked_indices"], m["iterations"], shots,
                               np.random.default_rng(seed))
+    require(NEEDS[backend], f"backend {backend!r}")
     return {"cirq": _cirq, "cirq-dm": _cirq, "qsim": _cirq, "qiskit-aer": _aer, "qiskit-aer-dm": _aer,
             "braket-sv": _braket, "braket-dm": _braket}[backend](circuit, backend, int(shots), seed)
 
@@ -95,8 +115,6 @@ def emulate_counts(n_index_qubits: int, marked_indices, iterations: int, shots: 
 
 def _cirq(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
     import cirq
-
-    from .emit import emit
 
     c = emit(circuit, "cirq")
     if backend == "qsim":
@@ -144,10 +162,8 @@ def _braket(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
     shots from those with the seeded generator: reproducible, and the same distribution."""
     import warnings
 
-    from .emit import emit
-
-    meas = [op for op in circuit.ops if op.name == "MEAS_Z"]
-    body = Circuit(circuit.num_qubits, tuple(op for op in circuit.ops if op.name != "MEAS_Z"), circuit.registers,
+    meas = [op for op in circuit.ops if GATES[op.name].kind == "measure" and GATES[op.name].basis == "Z"]
+    body = Circuit(circuit.num_qubits, tuple(op for op in circuit.ops if op not in meas), circuit.registers,
                    circuit.num_clbits, circuit.name)
     bc = emit(body, "braket")
     qubits = [op.targets[0] for op in meas]

@@ -6,7 +6,9 @@ from __future__ import annotations
 from collections import Counter
 from dataclasses import dataclass, field
 
+from .emit import emit
 from .errors import GateError
+from .gates import GATES
 from .ir import Circuit
 from .lower import lower
 
@@ -48,13 +50,24 @@ def gate_counts(circuit: Circuit, *, basis: str | None = "paper", strategy: str 
                       f"qfp:{strategy}:{basis}")
 
 
+def t_count(circuit: Circuit) -> int:
+    """T gates the circuit costs in Clifford+T, from the gate table's T costs (T, T-dagger 1; CCX 7;
+    AND 4; AND-dagger 0), without lowering it; raises where a gate has no exact Clifford+T cost (a
+    rotation, a multi-controlled gate: lower those first)."""
+    total = 0
+    for name, n in circuit.count_ops().items():
+        cost = GATES[name].t_cost
+        if cost is None:
+            raise GateError(f"gate {name} has no exact Clifford+T cost; lower the circuit first")
+        total += cost * n
+    return int(total)
+
+
 def qiskit_counts(circuit: Circuit, *, optimization_level: int = 3, basis_gates=None, seed: int = 0) -> GateCounts:
     """Qiskit ``transpile`` of the emitted high-level circuit (default: to Clifford+T)."""
     if optimization_level not in (0, 1, 2, 3):
         raise GateError(f"optimization_level must be 0, 1, 2 or 3, got {optimization_level!r}")
     from qiskit import transpile
-
-    from .emit import emit
 
     qc = emit(circuit, "qiskit")
     out = transpile(qc, basis_gates=basis_gates or QISKIT_CLIFFORD_T, optimization_level=optimization_level,
@@ -71,8 +84,6 @@ def cirq_counts(circuit: Circuit) -> GateCounts:
     gates are CZ (reported in cnot_count as the two-qubit count)."""
     import cirq
 
-    from .emit import emit
-
     c = emit(circuit, "cirq")
     unitary_part = cirq.Circuit(op for op in c.all_operations() if not cirq.is_measurement(op))
     out = cirq.optimize_for_target_gateset(unitary_part, gateset=cirq.CZTargetGateset())
@@ -84,8 +95,6 @@ def cirq_counts(circuit: Circuit) -> GateCounts:
 def braket_counts(circuit: Circuit) -> GateCounts:
     """Braket's circuit as emitted (Braket compiles only on a device; a multi-controlled gate is
     one instruction)."""
-    from .emit import emit
-
     bc = emit(circuit, "braket")
     ops = Counter()
     for ins in bc.instructions:

@@ -7,23 +7,13 @@ results; an operation may be conditioned on one classical bit being 1 (feed-forw
 
 from __future__ import annotations
 
+import math
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 from .errors import GateError
-
-#: name -> (number of targets, unitary?) ; controls are separate and allowed only on X and Z.
-GATES: dict[str, tuple[int, bool]] = {
-    "H": (1, True), "X": (1, True), "Y": (1, True), "Z": (1, True),
-    "S": (1, True), "SDG": (1, True), "T": (1, True), "TDG": (1, True),
-    "CX": (2, True), "CZ": (2, True), "SWAP": (2, True), "CCX": (3, True),
-    "MCX": (1, True), "MCZ": (1, True),
-    # Logical-AND (Gidney 2018): target promised |0>; AND_DAG: target promised to hold c1 AND c2.
-    "AND": (3, True), "AND_DAG": (3, True),
-    "PREP_Z": (1, False), "PREP_X": (1, False), "MEAS_Z": (1, False), "MEAS_X": (1, False),
-}
-SELF_INVERSE = {"H", "X", "Y", "Z", "CX", "CZ", "SWAP", "CCX", "MCX", "MCZ"}
-INVERSE = {"S": "SDG", "SDG": "S", "T": "TDG", "TDG": "T", "AND": "AND_DAG", "AND_DAG": "AND"}
+from .gates import GATES, gate
 
 
 @dataclass(frozen=True)
@@ -41,8 +31,10 @@ class Register:
 
 @dataclass(frozen=True)
 class Op:
-    """One operation. ``controls`` with ``control_values`` (1 = on |1>, 0 = on |0>) only for MCX/MCZ;
-    ``clbit`` is where MEAS_* writes; ``condition`` is a classical bit that must read 1."""
+    """One operation of the gate table (:mod:`qfp_quantum.gates`). ``controls`` with
+    ``control_values`` (1 = on |1>, 0 = on |0>) only for multi-controlled gates (MCX, MCZ);
+    ``params``: the gate's angles (rad); ``clbit`` is where a measurement writes; ``condition`` is a
+    classical bit that must read 1."""
 
     name: str
     targets: tuple[int, ...]
@@ -57,32 +49,73 @@ class Op:
         return self.controls + self.targets
 
     @property
+    def gate(self):
+        """This op's :class:`~qfp_quantum.gates.GateDef`."""
+        return GATES[self.name]
+
+    @property
     def is_unitary(self) -> bool:
-        return GATES[self.name][1] and self.condition is None
+        return GATES[self.name].is_unitary and self.condition is None
+
+    def with_condition(self, condition: int | None) -> Op:
+        return Op(self.name, self.targets, self.controls, self.control_values, self.params, self.clbit, condition)
 
 
-def make_op(name: str, targets, controls=(), control_values=None, *, clbit=None, condition=None) -> Op:
+def make_op(name: str, targets, controls=(), control_values=None, *, params=(), clbit=None, condition=None) -> Op:
     """Validated Op constructor (names are case-insensitive)."""
-    up = str(name).upper()
-    if up not in GATES:
-        raise GateError(f"unknown gate {name!r}; allowed: {sorted(GATES)}")
+    g = gate(name)
+    up = g.name
     t = tuple(int(q) for q in ((targets,) if isinstance(targets, int) else targets))
     c = tuple(int(q) for q in controls)
-    n_t = GATES[up][0]
-    if len(t) != n_t:
-        raise GateError(f"gate {up} takes {n_t} target qubit(s), got {len(t)}: {t}")
-    if c and up not in ("MCX", "MCZ"):
-        raise GateError(f"only MCX and MCZ take controls; {up} got controls {c}")
-    if up in ("MCX", "MCZ") and not c:
+    if len(t) != g.targets:
+        raise GateError(f"gate {up} takes {g.targets} target qubit(s), got {len(t)}: {t}")
+    if c and not g.multi_controlled:
+        multi = sorted(n for n, d in GATES.items() if d.multi_controlled)
+        raise GateError(f"only {multi} take controls; {up} got controls {c}")
+    if g.multi_controlled and not c:
         raise GateError(f"{up} needs at least one control qubit")
+    p = tuple(float(x) for x in params)
+    if len(p) != g.params or not all(math.isfinite(x) for x in p):
+        raise GateError(f"gate {up} takes {g.params} finite parameter(s) (rad), got {params!r}")
     cv = tuple(1 for _ in c) if control_values is None else tuple(int(v) for v in control_values)
     if len(cv) != len(c) or any(v not in (0, 1) for v in cv):
         raise GateError(f"control_values must be one 0 or 1 per control ({len(c)}), got {control_values}")
     if len(set(t + c)) != len(t + c):
         raise GateError(f"gate {up} acts on repeated qubits {c + t}")
-    if up.startswith("MEAS") and clbit is None:
+    if g.kind == "measure" and clbit is None:
         raise GateError(f"{up} needs clbit= (the classical bit to write)")
-    return Op(up, t, c, cv, (), clbit, condition)
+    return Op(up, t, c, cv, p, clbit, condition)
+
+
+def open_controls_as_x(op: Op) -> list[Op]:
+    """``op`` with every 0-control (open control) written as X conjugation of an ordinary control:
+    for targets and tools that cannot express open controls (Braket's unitaries, ladders)."""
+    zeros = [make_op("X", c) for c, v in zip(op.controls, op.control_values) if v == 0]
+    if not zeros:
+        return [op]
+    closed = Op(op.name, op.targets, op.controls, (1,) * len(op.controls), op.params, op.clbit, op.condition)
+    return zeros + [closed] + zeros
+
+
+def op_wires(op: Op) -> list:
+    """The qubits and classical bits (as ("c", b)) an op touches: what a schedule serializes on."""
+    return list(op.qubits) + [("c", b) for b in (op.clbit, op.condition) if b is not None]
+
+
+def asap_schedule(ops, duration: Callable[[Op], float]) -> tuple[float, float]:
+    """(serial, span) of an as-soon-as-possible schedule: the sum of every op's duration and the time
+    the last op ends when ops on disjoint wires overlap (:func:`op_wires`)."""
+    ready: dict = {}
+    serial = span = 0.0
+    for op in ops:
+        d = duration(op)
+        wires = op_wires(op)
+        end = max((ready.get(w, 0.0) for w in wires), default=0.0) + d
+        for w in wires:
+            ready[w] = end
+        serial += d
+        span = max(span, end)
+    return serial, span
 
 
 @dataclass(frozen=True)
@@ -119,42 +152,37 @@ class Circuit:
 
     @property
     def measured_clbits(self) -> tuple[int, ...]:
-        return tuple(op.clbit for op in self.ops if op.name.startswith("MEAS"))
+        return tuple(op.clbit for op in self.ops if GATES[op.name].kind == "measure")
 
     def count_ops(self) -> Counter:
         return Counter(op.name for op in self.ops)
 
     def depth(self) -> int:
         """Layers of an as-soon-as-possible schedule (every op one time step; clbits count as wires)."""
-        level: dict = {}
-        d = 0
-        for op in self.ops:
-            wires = list(op.qubits) + [("c", b) for b in (op.clbit, op.condition) if b is not None]
-            t = 1 + max((level.get(w, 0) for w in wires), default=0)
-            for w in wires:
-                level[w] = t
-            d = max(d, t)
-        return d
+        return int(asap_schedule(self.ops, lambda op: 1)[1])
 
     def inverse(self) -> Circuit:
-        """The adjoint of a unitary circuit (ops reversed, S/T/AND swapped with their daggers)."""
+        """The adjoint of a unitary circuit (ops reversed, each gate replaced by its table inverse)."""
         if not self.is_unitary:
             raise GateError("only a unitary circuit (no measurement, preparation or condition) has an inverse")
-        ops = tuple(Op(INVERSE.get(op.name, op.name), op.targets, op.controls, op.control_values)
-                    for op in reversed(self.ops))
-        return Circuit(self.num_qubits, ops, self.registers, self.num_clbits, self.name + "_dg")
-
-    def unitary(self):
-        """The (2^n x 2^n) unitary from the reference simulator; qubit 0 = least significant index bit."""
-        from .sim import unitary
-
-        return unitary(self)
+        return Circuit(self.num_qubits, inverse_ops(self.ops), self.registers, self.num_clbits, self.name + "_dg")
 
     def __len__(self) -> int:
         return len(self.ops)
 
     def __repr__(self) -> str:
         return f"Circuit({self.name!r}, qubits={self.num_qubits}, ops={len(self.ops)}, clbits={self.num_clbits})"
+
+
+def inverse_ops(ops) -> tuple[Op, ...]:
+    """Adjoint of a sequence of unitary ops: reversed, each gate replaced by its table inverse."""
+    out = []
+    for op in reversed(tuple(ops)):
+        if not op.is_unitary:
+            raise GateError(f"{op.name} (a measurement, preparation or conditioned op) has no inverse")
+        name, params = GATES[op.name].inverse_of(op.params)
+        out.append(Op(name, op.targets, op.controls, op.control_values, params))
+    return tuple(out)
 
 
 class CircuitBuilder:
@@ -183,8 +211,10 @@ class CircuitBuilder:
         self.num_clbits += n
         return bits
 
-    def op(self, name: str, targets, controls=(), control_values=None, *, clbit=None, condition=None) -> CircuitBuilder:
-        self.ops.append(make_op(name, targets, controls, control_values, clbit=clbit, condition=condition))
+    def op(self, name: str, targets, controls=(), control_values=None, *, params=(), clbit=None,
+           condition=None) -> CircuitBuilder:
+        self.ops.append(make_op(name, targets, controls, control_values, params=params, clbit=clbit,
+                                condition=condition))
         return self
 
     def extend(self, ops) -> CircuitBuilder:

@@ -19,7 +19,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import OracleError
-from .ir import Circuit, CircuitBuilder, Op, make_op
+from .ir import Circuit, CircuitBuilder, Op, inverse_ops, make_op
 from .quantize import Quantized, check_threshold, check_values, quantize
 
 ORACLES = ("marked", "comparator")
@@ -148,14 +148,6 @@ def comparator_ops(data: tuple[int, ...], eq: tuple[int, ...], flag: int, code: 
         seq += piece
         above = e
     return seq + list(inverse_ops(chain))
-
-
-def inverse_ops(ops: list[Op]) -> tuple[Op, ...]:
-    """Adjoint of a list of unitary ops."""
-    if not ops:
-        return ()
-    n = max(max(op.qubits) for op in ops) + 1
-    return Circuit(n, tuple(ops)).inverse().ops
 
 
 # ---------------------------------------------------------------- whole circuits

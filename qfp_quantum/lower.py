@@ -15,7 +15,7 @@ kept as SDG and TDG and counted as S and T); ``"clifford+t"`` = the same plus CZ
 from __future__ import annotations
 
 from .errors import GateError
-from .ir import Circuit, Op, Register, make_op
+from .ir import Circuit, Op, Register, make_op, open_controls_as_x
 
 STRATEGIES = ("no-ancilla", "clean-ancilla", "logical-and")
 BASES = {
@@ -25,9 +25,8 @@ BASES = {
 }
 
 
-def _cond(op: Op, condition):
-    return op if condition is None else Op(op.name, op.targets, op.controls, op.control_values, op.params, op.clbit,
-                                            condition)
+def _cond(op: Op, condition) -> Op:
+    return op if condition is None else op.with_condition(condition)
 
 
 def ccx_clifford_t(a: int, b: int, t: int) -> list[Op]:
@@ -119,23 +118,20 @@ class _Lowerer:
         if nm not in ("MCX", "MCZ"):
             self.emit(op)
             return
-        ctrl, vals, t, cond = op.controls, op.control_values, op.targets[0], op.condition
-        flips = [make_op("X", c) for c, v in zip(ctrl, vals) if v == 0]
-        k = len(ctrl)
+        k, cond = len(op.controls), op.condition
         if self.strategy == "no-ancilla" and k >= 3:
             if self.basis is not None:
                 raise GateError(f"strategy 'no-ancilla' keeps {nm} with {k} controls, which basis {self.basis!r} "
                                 "cannot express; use 'clean-ancilla' or 'logical-and'")
             self.emit(op)
             return
-        for f in flips:
-            self.emit(f, cond)
-        if nm == "MCZ":
-            self._mcz(ctrl, t, cond)
-        else:
-            self._mcx(ctrl, t, cond)
-        for f in flips:
-            self.emit(f, cond)
+        for piece in open_controls_as_x(op):
+            if piece.name == "MCZ":
+                self._mcz(piece.controls, piece.targets[0], cond)
+            elif piece.name == "MCX":
+                self._mcx(piece.controls, piece.targets[0], cond)
+            else:
+                self.emit(piece, cond)
 
     def _mcx(self, ctrl, t, cond) -> None:
         k = len(ctrl)

@@ -9,7 +9,8 @@
   k = floor(pi/4 sqrt(N/M)), the most common of ``shots`` outcomes becomes the new guess when it
   improves, and it stops at the first round without improvement (or when nothing is marked).
 
-Oracle calls count Grover iterations (each applies the oracle once); circuits count rounds run.
+Oracle calls count Grover iterations (each applies the oracle once); circuits count rounds run;
+shots = circuits x shots per circuit.
 """
 
 from __future__ import annotations
@@ -19,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backends import BACKENDS, run
+from .backends import BACKENDS, check_shots, emulate_counts, run
 from .errors import QuantumError
 from .library import ORACLES, GroverTemplate, index_qubits
 from .quantize import check_values
@@ -35,7 +36,6 @@ class MinResult:
     index: int
     value: float
     oracle_calls: int
-    grover_iterations: int
     circuits: int
     shots: int
     rounds: int
@@ -46,8 +46,8 @@ class MinResult:
 
     @property
     def cost(self) -> dict[str, int]:
-        return {"oracle_calls": self.oracle_calls, "grover_iterations": self.grover_iterations,
-                "circuits": self.circuits, "shots": self.shots, "rounds": self.rounds}
+        return {"oracle_calls": self.oracle_calls, "circuits": self.circuits, "shots": self.shots,
+                "rounds": self.rounds}
 
 
 def durr_hoyer_budget(n: int) -> int:
@@ -65,8 +65,6 @@ class _Sampler:
 
     def sample(self, threshold: float, k: int, shots: int) -> dict[int, int]:
         if self.backend == "emulator":
-            from .backends import emulate_counts
-
             return emulate_counts(self.n_index, np.flatnonzero(self.values < threshold), k, shots, self.rng)
         if k not in self._templates:
             self._templates[k] = GroverTemplate(self.values, k, oracle=self.oracle)
@@ -82,9 +80,28 @@ def _check(values, backend, method, oracle, shots):
         raise QuantumError(f"unknown method {method!r}; allowed: {METHODS}")
     if oracle not in ORACLES:
         raise QuantumError(f"unknown oracle style {oracle!r}; allowed: {ORACLES}")
-    if isinstance(shots, bool) or not isinstance(shots, int | np.integer) or shots < 1:
-        raise QuantumError(f"shots must be an integer >= 1, got {shots!r}")
+    check_shots(shots)
     return v
+
+
+def bbht_stage_loop(limit: int, cap: float, draw_k, attempt) -> tuple[int, int, int, int]:
+    """The BBHT schedule both Dürr-Høyer paths share: k = draw_k(m) iterations (capped by the calls
+    left), ``attempt(k)`` runs one round and says whether the threshold improved; then m restarts
+    at 1, else it grows by LAMBDA up to ``cap``. Returns (calls, circuits, rounds improved, calls
+    spent when the last improvement came)."""
+    calls = circuits = rounds = best_at = 0
+    m = 1.0
+    while calls < limit:
+        k = min(draw_k(m), limit - calls)
+        calls += k
+        circuits += 1
+        if attempt(k):
+            rounds += 1
+            best_at = calls
+            m = 1.0
+        else:
+            m = min(LAMBDA * m, cap)
+    return calls, circuits, rounds, best_at
 
 
 def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", oracle: str = "marked",
@@ -101,20 +118,15 @@ def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", or
     sampler = _Sampler(v, backend, oracle, rng)
     n = v.size
     if n == 1:
-        return MinResult(0, float(v[0]), 0, 0, 0, 0, 0, method, backend, (0,))
+        return MinResult(0, float(v[0]), 0, 0, 0, 0, method, backend, (0,))
     y = int(rng.integers(n))
     history = [y]
-    rounds = best_at = 0
-    tally = {"calls": 0, "circuits": 0, "shots": 0}
 
     def measure(k: int) -> int:
         """Run one round with threshold v[y] and k iterations; the most common outcome."""
         if record is not None:
             record.append((n, k, tuple(np.flatnonzero(v < v[y]).tolist())))
         counts = sampler.sample(float(v[y]), k, shots)
-        tally["calls"] += k
-        tally["circuits"] += 1
-        tally["shots"] += shots
         return max(counts, key=counts.get)
 
     if method == "durr-hoyer":
@@ -124,32 +136,36 @@ def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", or
         cap = math.sqrt(2**sampler.n_index)
         if backend == "emulator" and shots == 1:
             return _durr_hoyer_emulated(v, y, limit, cap, sampler.n_index, rng, record)
-        m = 1.0
-        while tally["calls"] < limit:
-            k = min(int(rng.integers(0, max(1, math.ceil(m)))), limit - tally["calls"])
+
+        def attempt(k: int) -> bool:
+            nonlocal y
             i = measure(k)
             if i < n and v[i] < v[y]:
                 y = i
                 history.append(y)
-                rounds += 1
-                best_at = tally["calls"]
-                m = 1.0
-            else:
-                m = min(LAMBDA * m, cap)
+                return True
+            return False
+
+        calls, circuits, rounds, best_at = bbht_stage_loop(
+            limit, cap, lambda m: int(rng.integers(0, max(1, math.ceil(m)))), attempt)
     else:
+        calls = circuits = rounds = best_at = 0
         while True:
             marked = int(np.count_nonzero(v < v[y]))
             if marked == 0:
                 break
             rounds += 1
-            i = measure(int(math.floor(math.pi / 4 * math.sqrt(2**sampler.n_index / marked))))
+            k = int(math.floor(math.pi / 4 * math.sqrt(2**sampler.n_index / marked)))
+            i = measure(k)
+            calls += k
+            circuits += 1
             if not (i < n and v[i] < v[y]):
                 break
             y = i
             history.append(y)
-            best_at = tally["calls"]
-    calls = tally["calls"]  # every Grover iteration applies the oracle once
-    return MinResult(int(y), float(v[y]), calls, calls, tally["circuits"], tally["shots"], rounds, method, backend,
+            best_at = calls
+    # every Grover iteration applies the oracle once
+    return MinResult(int(y), float(v[y]), calls, circuits, circuits * shots, rounds, method, backend,
                      tuple(history), best_at)
 
 
@@ -163,35 +179,37 @@ def _durr_hoyer_emulated(v: np.ndarray, y: int, limit: int, cap: float, n_index:
     """
     import random
 
-    r = random.Random(int(rng.integers(2**63)))
+    rand = random.Random(int(rng.integers(2**63))).random
     size = 2**n_index
     history = [y]
-    marked = np.flatnonzero(v < v[y]).tolist()
-    theta = math.asin(math.sqrt(len(marked) / size))
-    calls = circuits = rounds = best_at = 0
-    m, span = 1.0, 1  # span = ceil(m): k is drawn from range(span)
-    rand, sin, ceil = r.random, math.sin, math.ceil  # hot loop: locals
-    while calls < limit:
-        k = int(rand() * span)
-        if k > limit - calls:
-            k = limit - calls
-        calls += k
-        circuits += 1
+    state = {"marked": np.flatnonzero(v < v[y]).tolist()}
+    state["theta"] = math.asin(math.sqrt(len(state["marked"]) / size))
+
+    def attempt(k: int) -> bool:
+        marked = state["marked"]
         if record is not None:
             record.append((v.size, k, tuple(marked)))
-        if marked and rand() < sin((2 * k + 1) * theta) ** 2:
+        if marked and rand() < math.sin((2 * k + 1) * state["theta"]) ** 2:
             y = marked[int(rand() * len(marked))]
             history.append(y)
-            rounds += 1
-            best_at = calls
-            marked = np.flatnonzero(v < v[y]).tolist()
-            theta = math.asin(math.sqrt(len(marked) / size))
-            m, span = 1.0, 1
-        elif m < cap:
-            m = min(LAMBDA * m, cap)
-            span = ceil(m)
-    return MinResult(int(y), float(v[y]), calls, calls, circuits, circuits, rounds, "durr-hoyer", "emulator",
-                     tuple(history), best_at)
+            state["marked"] = marked = np.flatnonzero(v < v[y]).tolist()
+            state["theta"] = math.asin(math.sqrt(len(marked) / size))
+            return True
+        return False
+
+    calls, circuits, rounds, best_at = bbht_stage_loop(limit, cap, lambda m: int(rand() * math.ceil(m)), attempt)
+    return MinResult(int(history[-1]), float(v[history[-1]]), calls, circuits, circuits, rounds, "durr-hoyer",
+                     "emulator", tuple(history), best_at)
+
+
+@dataclass(frozen=True)
+class QuantumMinFound:
+    """One extract-min by quantum minimum finding: ``index`` into the values given and cost counters.
+    It has the fields of qfp_graph's ``MinFound``, so it satisfies the ``MinFinder`` protocol without
+    qfp_quantum importing qfp_graph."""
+
+    index: int
+    cost: dict[str, float] = field(default_factory=dict)
 
 
 class QuantumMinFinder:
@@ -205,12 +223,10 @@ class QuantumMinFinder:
         self.rng = np.random.default_rng(seed)
         self.rounds: list | None = [] if record else None  # (N, k, marked indices) of every round run
 
-    def find_min(self, values):
-        from qfp_graph.minfinder import MinFound
-
+    def find_min(self, values) -> QuantumMinFound:
         res = minimum(values, backend=self.backend, method=self.method, oracle=self.oracle, shots=self.shots,
                       seed=self.rng, budget=self.budget, record=self.rounds)
-        return MinFound(res.index, {"calls": 1, **res.cost})
+        return QuantumMinFound(res.index, {"calls": 1, **res.cost})
 
     def __repr__(self) -> str:
         return f"QuantumMinFinder(backend={self.backend!r}, method={self.method!r}, oracle={self.oracle!r})"

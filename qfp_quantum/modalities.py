@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from .errors import QuantumError
-from .ir import Circuit
+from .ir import Circuit, asap_schedule
 from .lower import BASES, lower
 
 PROFILE_DIR = Path(__file__).parent / "profiles"
@@ -93,16 +93,5 @@ def estimate(circuit: Circuit, profile: Profile | str, *, strategy: str = "logic
     prof = load_profile(profile) if isinstance(profile, str | Path) else profile
     c = circuit if {op.name for op in circuit.ops} <= BASES["paper"] else lower(circuit, strategy=strategy,
                                                                                 basis="paper")
-    ready: dict = {}
-    serial = 0.0
-    span = 0.0
-    for op in c.ops:
-        d = prof.time_s(op.name)
-        serial += d
-        wires = list(op.qubits) + [("c", b) for b in (op.clbit, op.condition) if b is not None]
-        start = max((ready.get(w, 0.0) for w in wires), default=0.0)
-        end = start + d
-        for w in wires:
-            ready[w] = end
-        span = max(span, end)
+    serial, span = asap_schedule(c.ops, lambda op: prof.time_s(op.name))
     return TimeEstimate(prof.name, serial, span, len(c.ops))

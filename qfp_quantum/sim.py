@@ -13,21 +13,12 @@ from __future__ import annotations
 import numpy as np
 
 from .errors import CapacityError, GateError
-from .ir import GATES, Circuit, Op
+from .gates import GATES
+from .ir import Circuit, Op
 
 MAX_SV_QUBITS = 20
 MAX_UNITARY_QUBITS = 12
-_S2 = 1 / np.sqrt(2)
-ONE_QUBIT = {
-    "H": np.array([[_S2, _S2], [_S2, -_S2]], dtype=complex),
-    "X": np.array([[0, 1], [1, 0]], dtype=complex),
-    "Y": np.array([[0, -1j], [1j, 0]], dtype=complex),
-    "Z": np.diag([1, -1]).astype(complex),
-    "S": np.diag([1, 1j]),
-    "SDG": np.diag([1, -1j]),
-    "T": np.diag([1, np.exp(1j * np.pi / 4)]),
-    "TDG": np.diag([1, np.exp(-1j * np.pi / 4)]),
-}
+_H = GATES["H"].unitary()
 
 
 def _apply_1q(psi: np.ndarray, n: int, q: int, m: np.ndarray, ctrl=(), cval=()) -> np.ndarray:
@@ -44,23 +35,29 @@ def _apply_1q(psi: np.ndarray, n: int, q: int, m: np.ndarray, ctrl=(), cval=()) 
     return psi
 
 
+def _apply_k(psi: np.ndarray, n: int, targets: tuple[int, ...], m: np.ndarray) -> np.ndarray:
+    """A k-target matrix (target 0 = least significant bit of its index) on qubit axes."""
+    k = len(targets)
+    axes = [n - 1 - q for q in reversed(targets)]  # the matrix's most significant target first
+    out = np.tensordot(m.reshape((2,) * (2 * k)), psi, axes=(list(range(k, 2 * k)), axes))
+    return np.moveaxis(out, list(range(k)), axes)
+
+
 def apply_op(psi: np.ndarray, n: int, op: Op) -> np.ndarray:
     """Apply one unitary op to a tensor whose first n axes are qubits (any trailing axes are a batch)."""
-    name = op.name
-    if name in ONE_QUBIT:
-        return _apply_1q(psi, n, op.targets[0], ONE_QUBIT[name])
-    if name == "CX":
-        return _apply_1q(psi, n, op.targets[1], ONE_QUBIT["X"], (op.targets[0],), (1,))
-    if name == "CZ":
-        return _apply_1q(psi, n, op.targets[1], ONE_QUBIT["Z"], (op.targets[0],), (1,))
-    if name in ("CCX", "AND", "AND_DAG"):
-        return _apply_1q(psi, n, op.targets[2], ONE_QUBIT["X"], op.targets[:2], (1, 1))
-    if name == "SWAP":
-        a, b = op.targets
-        return np.swapaxes(psi, n - 1 - a, n - 1 - b).copy()
-    if name in ("MCX", "MCZ"):
-        return _apply_1q(psi, n, op.targets[0], ONE_QUBIT[name[2:]], op.controls, op.control_values)
-    raise GateError(f"{name} is not a unitary gate")
+    g = GATES[op.name]
+    if not g.is_unitary:
+        raise GateError(f"{op.name} is not a unitary gate")
+    if g.controlled is not None:  # fast path: a 1-qubit base under controls
+        c, base = g.controlled
+        ctrl = op.controls + op.targets[:c]
+        vals = op.control_values + (1,) * c
+        return _apply_1q(psi, n, op.targets[-1], GATES[base].unitary(), ctrl, vals)
+    if g.targets == 1 and not op.controls:
+        return _apply_1q(psi, n, op.targets[0], g.unitary(op.params))
+    if op.controls:
+        raise GateError(f"{op.name} has controls but no controlled form in the gate table")
+    return _apply_k(psi, n, op.targets, g.unitary(op.params))
 
 
 def _check_size(n: int, limit: int, what: str) -> None:
@@ -89,7 +86,7 @@ def simulate(circuit: Circuit, *, initial: np.ndarray | int = 0, seed=None, forc
     for k, op in enumerate(circuit.ops):
         if op.condition is not None and bits[op.condition] != 1:
             continue
-        if not GATES[op.name][1]:  # preparation or measurement
+        if not GATES[op.name].is_unitary:  # preparation or measurement
             psi = _nonunitary(psi, n, op, k, bits, rng, forced or {})
         else:
             psi = apply_op(psi, n, op)
@@ -98,11 +95,12 @@ def simulate(circuit: Circuit, *, initial: np.ndarray | int = 0, seed=None, forc
 
 def _nonunitary(psi, n, op, k, bits, rng, forced):
     q = op.targets[0]
-    if op.name in ("MEAS_X", "PREP_X"):
-        psi = _apply_1q(psi, n, q, ONE_QUBIT["H"])
+    g = GATES[op.name]
+    if g.basis == "X":
+        psi = _apply_1q(psi, n, q, _H)
     ax = n - 1 - q
     p1 = float(np.sum(np.abs(np.take(psi, 1, axis=ax)) ** 2))
-    if op.name.startswith("MEAS"):
+    if g.kind == "measure":
         out = forced.get(k)
         if out is None:
             out = int(rng.random() < p1)
@@ -118,8 +116,8 @@ def _nonunitary(psi, n, op, k, bits, rng, forced):
         p = p1 if out else 1 - p1
         sel = np.take(psi, out, axis=ax) / np.sqrt(p)
         psi = np.stack([sel, np.zeros_like(sel)], axis=ax)
-    if op.name in ("MEAS_X", "PREP_X"):
-        psi = _apply_1q(psi, n, q, ONE_QUBIT["H"])
+    if g.basis == "X":
+        psi = _apply_1q(psi, n, q, _H)
     return psi
 
 
@@ -148,27 +146,21 @@ def basis_simulate(circuit: Circuit, inputs: np.ndarray) -> np.ndarray:
     x = np.asarray(inputs, dtype=np.int64)
     bits = ((x[:, None] >> np.arange(n)) & 1).astype(bool)  # (B, n)
     for k, op in enumerate(circuit.ops):
-        nm = op.name
-        if nm == "X":
-            bits[:, op.targets[0]] ^= True
-        elif nm == "CX":
-            bits[:, op.targets[1]] ^= bits[:, op.targets[0]]
-        elif nm in ("CCX", "AND", "AND_DAG"):
-            a, b, t = op.targets
-            if nm == "AND" and np.any(bits[:, t]):
-                raise GateError(f"op {k}: AND target qubit {t} is not |0> (logical-AND promise broken)")
-            if nm == "AND_DAG" and np.any(bits[:, t] != (bits[:, a] & bits[:, b])):
-                raise GateError(f"op {k}: AND_DAG target qubit {t} does not hold the AND (promise broken)")
-            bits[:, t] ^= bits[:, a] & bits[:, b]
-        elif nm == "MCX":
+        nm, g = op.name, GATES[op.name]
+        if nm == "AND" and np.any(bits[:, op.targets[2]]):
+            raise GateError(f"op {k}: AND target qubit {op.targets[2]} is not |0> (logical-AND promise broken)")
+        if nm == "AND_DAG" and np.any(bits[:, op.targets[2]] != (bits[:, op.targets[0]] & bits[:, op.targets[1]])):
+            raise GateError(f"op {k}: AND_DAG target qubit {op.targets[2]} does not hold the AND (promise broken)")
+        if op.condition is None and g.controlled is not None and g.controlled[1] == "X":
+            c = g.controlled[0]
             on = np.ones(len(x), dtype=bool)
-            for c, v in zip(op.controls, op.control_values):
-                on &= bits[:, c] == bool(v)
-            bits[:, op.targets[0]] ^= on
+            for q, v in zip(op.controls + op.targets[:c], op.control_values + (1,) * c):
+                on &= bits[:, q] == bool(v)
+            bits[:, op.targets[-1]] ^= on
         elif nm == "SWAP":
             a, b = op.targets
             bits[:, [a, b]] = bits[:, [b, a]]
-        elif nm in ("Z", "S", "SDG", "T", "TDG", "CZ", "MCZ"):
+        elif op.condition is None and g.diagonal:
             continue  # diagonal: permutes nothing (phases are ignored by this simulator)
         else:
             raise GateError(f"basis_simulate handles reversible gates only; op {k} is {nm}")

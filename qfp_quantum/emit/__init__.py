@@ -1,7 +1,9 @@
 """Emit an IR circuit to an SDK: ``emit(circuit, target)`` with target in TARGETS.
 
-Each emitter imports its SDK lazily. High-level gates map to the SDK's own gates
-(multi-controlled X/Z included); lowered circuits map gate for gate.
+Each emitter module imports its SDK; this module imports an emitter only when it is asked for, so
+``import qfp_quantum`` needs no SDK (a missing one is an error naming the ``quantum`` extra).
+High-level gates map to the SDK's own gates (multi-controlled X/Z included), as the gate table
+(:mod:`qfp_quantum.gates`) spells them; lowered circuits map gate for gate.
 
 Qubit order is handled once, in :func:`to_ir_order`: qfp and Qiskit put qubit 0 in the least
 significant bit of a unitary's index; Cirq (``cirq.unitary`` over ``LineQubit.range(n)``) and
@@ -13,10 +15,13 @@ from __future__ import annotations
 import numpy as np
 
 from ..errors import EmitError
+from ..extras import require
 from ..ir import Circuit
+from .common import BIG_ENDIAN, TARGETS, to_ir_order, unsupported
 
-TARGETS = ("cirq", "qiskit", "braket", "qasm3", "qasm3-braket")
-BIG_ENDIAN = {"cirq": True, "braket": True, "qiskit": False, "qasm3": False, "qasm3-braket": True}
+__all__ = ["BIG_ENDIAN", "TARGETS", "emit", "sdk_unitary", "to_ir_order", "unsupported"]
+#: target -> the module its emitter imports
+NEEDS = {"cirq": "cirq", "qiskit": "qiskit", "braket": "braket.circuits"}
 
 
 def emit(circuit: Circuit, target: str):
@@ -24,6 +29,10 @@ def emit(circuit: Circuit, target: str):
     "qasm3-braket" is the same program in Braket's gate names)."""
     if not isinstance(circuit, Circuit):
         raise EmitError(f"emit needs a qfp_quantum Circuit, got {type(circuit).__name__}")
+    if target not in TARGETS:
+        raise EmitError(f"unknown emit target {target!r}; allowed: {TARGETS}")
+    if target in NEEDS:
+        require(NEEDS[target], f"emitting to {target}")
     if target == "cirq":
         from .to_cirq import to_cirq
 
@@ -36,20 +45,9 @@ def emit(circuit: Circuit, target: str):
         from .to_braket import to_braket
 
         return to_braket(circuit)
-    if target in ("qasm3", "qasm3-braket"):
-        from .to_qasm3 import to_qasm3
+    from .to_qasm3 import to_qasm3
 
-        return to_qasm3(circuit, "stdgates" if target == "qasm3" else "braket")
-    raise EmitError(f"unknown emit target {target!r}; allowed: {TARGETS}")
-
-
-def to_ir_order(u: np.ndarray, num_qubits: int, target: str) -> np.ndarray:
-    """Reorder an SDK's unitary into qfp's convention (qubit 0 = least significant bit)."""
-    if not BIG_ENDIAN[target]:
-        return u
-    n = num_qubits
-    perm = np.array([int(format(i, f"0{n}b")[::-1], 2) for i in range(2**n)]) if n else np.array([0])
-    return u[np.ix_(perm, perm)]
+    return to_qasm3(circuit, "stdgates" if target == "qasm3" else "braket")
 
 
 def sdk_unitary(circuit: Circuit, target: str) -> np.ndarray:
@@ -81,7 +79,3 @@ def sdk_unitary(circuit: Circuit, target: str) -> np.ndarray:
     else:
         raise EmitError(f"unknown emit target {target!r}; allowed: {TARGETS}")
     return to_ir_order(np.asarray(u), n, target)
-
-
-def unsupported(op_name: str, target: str, why: str) -> EmitError:
-    return EmitError(f"target {target!r} cannot express {op_name}: {why}")

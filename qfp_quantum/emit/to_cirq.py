@@ -1,47 +1,47 @@
-"""IR -> cirq.Circuit (qubit q = cirq.LineQubit(q); measurement keys 'c{bit}')."""
+"""IR -> cirq.Circuit (qubit q = cirq.LineQubit(q); measurement keys 'c{bit}'); gates as the gate
+table's ``cirq`` spec says."""
 
 from __future__ import annotations
 
+from functools import lru_cache
+
 import cirq
 
-from ..ir import Circuit
+from ..gates import GATES
+from ..ir import Circuit, Op
+from .common import spec
 
-_ONE = {"H": cirq.H, "X": cirq.X, "Y": cirq.Y, "Z": cirq.Z, "S": cirq.S, "SDG": cirq.S**-1, "T": cirq.T,
-        "TDG": cirq.T**-1}
+
+@lru_cache(maxsize=256)
+def cirq_gate(name: str, params: tuple[float, ...] = ()):
+    """The cirq gate of a table entry: ``cirq.<spec>``, called with the angles, raised to ``**p``."""
+    g = GATES[name]
+    attr, _, power = spec(g, "cirq").partition("**")
+    obj = getattr(cirq, attr)
+    if g.params:
+        obj = obj(*params)
+    return obj ** float(power) if power else obj
+
+
+def _operation(op: Op, q) -> list:
+    g, t = GATES[op.name], [q[i] for i in op.targets]
+    if g.kind == "measure":
+        return ([cirq.H(*t)] if g.basis == "X" else []) + [cirq.measure(*t, key=f"c{op.clbit}")]
+    if g.kind == "prepare":
+        return [cirq.ResetChannel().on(*t)] + ([cirq.H(*t)] if g.basis == "X" else [])
+    if g.multi_controlled:
+        base = cirq_gate(g.controlled[1])
+        return [base.controlled(num_controls=len(op.controls), control_values=list(op.control_values)).on(
+            *[q[c] for c in op.controls], *t)]
+    return [cirq_gate(op.name, op.params).on(*t)]
 
 
 def to_cirq(circuit: Circuit) -> cirq.Circuit:
     q = cirq.LineQubit.range(circuit.num_qubits)
     ops = []
     for op in circuit.ops:
-        nm, t = op.name, [q[i] for i in op.targets]
-        if nm in _ONE:
-            g = _ONE[nm].on(*t)
-        elif nm == "CX":
-            g = cirq.CNOT(*t)
-        elif nm == "CZ":
-            g = cirq.CZ(*t)
-        elif nm == "SWAP":
-            g = cirq.SWAP(*t)
-        elif nm in ("CCX", "AND", "AND_DAG"):
-            g = cirq.CCX(*t)
-        elif nm in ("MCX", "MCZ"):
-            base = cirq.X if nm == "MCX" else cirq.Z
-            g = base.controlled(num_controls=len(op.controls), control_values=list(op.control_values)).on(
-                *[q[c] for c in op.controls], *t)
-        elif nm == "MEAS_Z":
-            g = cirq.measure(*t, key=f"c{op.clbit}")
-        elif nm == "MEAS_X":
-            ops.append(cirq.H(*t))
-            g = cirq.measure(*t, key=f"c{op.clbit}")
-        elif nm == "PREP_Z":
-            g = cirq.ResetChannel().on(*t)
-        elif nm == "PREP_X":
-            ops.append(cirq.ResetChannel().on(*t))
-            g = cirq.H(*t)
-        else:  # pragma: no cover - make_op only creates known gates
-            raise AssertionError(nm)
+        pieces = _operation(op, q)
         if op.condition is not None:
-            g = g.with_classical_controls(f"c{op.condition}")
-        ops.append(g)
+            pieces = [p.with_classical_controls(f"c{op.condition}") for p in pieces]
+        ops.extend(pieces)
     return cirq.Circuit(ops)

@@ -1,66 +1,67 @@
-"""IR -> OpenQASM 3 text; multi-controlled gates with ctrl/negctrl modifiers.
+"""IR -> OpenQASM 3 text; gate names from the gate table, multi-controlled gates with ctrl/negctrl
+modifiers.
 
 Dialects: ``"stdgates"`` (``include "stdgates.inc"``: cx, ccx, sdg ...; what Qiskit's importer
-and most tools read) and ``"braket"`` (Braket's built-in names cnot, ccnot, si, ti, no include:
-Braket's parser does not ship stdgates.inc)."""
+and most tools read; the table's ``qasm3`` spec) and ``"braket"`` (Braket's built-in names cnot,
+ccnot, si, ti, no include: Braket's parser does not ship stdgates.inc; the ``qasm3_braket`` spec)."""
 
 from __future__ import annotations
 
-from ..ir import Circuit
+from ..errors import EmitError
+from ..gates import GATES
+from ..ir import Circuit, Op, open_controls_as_x
+from .common import spec
 
-_SIMPLE = {"H": "h", "X": "x", "Y": "y", "Z": "z", "S": "s", "SDG": "sdg", "T": "t", "TDG": "tdg", "CX": "cx",
-           "CZ": "cz", "SWAP": "swap", "CCX": "ccx", "AND": "ccx", "AND_DAG": "ccx"}
-
-
-_BRAKET = {**_SIMPLE, "SDG": "si", "TDG": "ti", "CX": "cnot", "CCX": "ccnot", "AND": "ccnot", "AND_DAG": "ccnot"}
-DIALECTS = ("stdgates", "braket")
+DIALECTS = {"stdgates": "qasm3", "braket": "qasm3-braket"}
 
 
-def _line(op, names) -> list[str]:
-    nm, t = op.name, [f"q[{i}]" for i in op.targets]
-    if nm in names:
-        return [f"{names[nm]} {', '.join(t)};"]
-    if nm in ("MCX", "MCZ") and names is _BRAKET:
-        # Zero-controls as X conjugation: Braket's to_unitary ignores negctrl (its simulator does not).
-        zeros = [f"x q[{c}];" for c, v in zip(op.controls, op.control_values) if v == 0]
-        qs = ", ".join([f"q[{c}]" for c in op.controls] + t)
-        k = len(op.controls)
-        return zeros + [f"{f'ctrl({k}) @' if k > 1 else 'ctrl @'} {nm[2:].lower()} {qs};"] + zeros
-    if nm in ("MCX", "MCZ"):
-        # Group consecutive equal control values into ctrl(k) / negctrl(k) modifiers.
-        mods, qubits = [], []
-        for c, v in zip(op.controls, op.control_values):
-            kind = "ctrl" if v else "negctrl"
-            if mods and mods[-1][0] == kind:
-                mods[-1][1] += 1
-            else:
-                mods.append([kind, 1])
-            qubits.append(f"q[{c}]")
-        prefix = " ".join(f"{k}({n}) @" if n > 1 else f"{k} @" for k, n in mods)
-        return [f"{prefix} {nm[2:].lower()} {', '.join(qubits + t)};"]
-    if nm == "MEAS_Z":
-        return [f"c[{op.clbit}] = measure {t[0]};"]
-    if nm == "MEAS_X":
-        return [f"h {t[0]};", f"c[{op.clbit}] = measure {t[0]};"]
-    if nm == "PREP_Z":
-        return [f"reset {t[0]};"]
-    if nm == "PREP_X":
-        return [f"reset {t[0]};", f"h {t[0]};"]
-    raise AssertionError(nm)  # pragma: no cover
+def _modifiers(op: Op) -> str:
+    """ctrl(k) @ / negctrl(k) @ for runs of equal control values."""
+    mods: list[list] = []
+    for v in op.control_values:
+        kind = "ctrl" if v else "negctrl"
+        if mods and mods[-1][0] == kind:
+            mods[-1][1] += 1
+        else:
+            mods.append([kind, 1])
+    return " ".join(f"{k}({n}) @" if n > 1 else f"{k} @" for k, n in mods)
+
+
+def _call(name: str, params, target: str) -> str:
+    word = spec(GATES[name], target)
+    return f"{word}({', '.join(repr(p) for p in params)})" if params else word
+
+
+def _lines(op: Op, target: str) -> list[str]:
+    g, t = GATES[op.name], [f"q[{i}]" for i in op.targets]
+    if g.kind == "measure":
+        return (["h " + t[0] + ";"] if g.basis == "X" else []) + [f"c[{op.clbit}] = measure {t[0]};"]
+    if g.kind == "prepare":
+        return [f"reset {t[0]};"] + (["h " + t[0] + ";"] if g.basis == "X" else [])
+    if not g.multi_controlled:
+        return [f"{_call(op.name, op.params, target)} {', '.join(t)};"]
+    # Braket's to_unitary ignores negctrl (its simulator does not): zero-controls as X conjugation there.
+    pieces = open_controls_as_x(op) if target == "qasm3-braket" else [op]
+    out = []
+    for p in pieces:
+        if p.name != op.name:
+            out.append(f"{_call(p.name, (), target)} q[{p.targets[0]}];")
+            continue
+        qubits = ", ".join([f"q[{c}]" for c in p.controls] + t)
+        out.append(f"{_modifiers(p)} {_call(g.controlled[1], (), target)} {qubits};")
+    return out
 
 
 def to_qasm3(circuit: Circuit, dialect: str = "stdgates") -> str:
     if dialect not in DIALECTS:
-        from ..errors import EmitError
-
-        raise EmitError(f"unknown OpenQASM 3 dialect {dialect!r}; allowed: {DIALECTS}")
-    names = _SIMPLE if dialect == "stdgates" else _BRAKET
+        raise EmitError(f"unknown OpenQASM 3 dialect {dialect!r}; allowed: {tuple(DIALECTS)}")
+    target = DIALECTS[dialect]
     lines = ["OPENQASM 3.0;"] + (['include "stdgates.inc";'] if dialect == "stdgates" else [])
     lines.append(f"qubit[{circuit.num_qubits}] q;")
     if circuit.num_clbits:
         lines.append(f"bit[{circuit.num_clbits}] c;")
     for op in circuit.ops:
-        body = _line(op, names)
+        body = _lines(op, target)
         if op.condition is not None:
             lines.append(f"if (c[{op.condition}]) {{ {' '.join(body)} }}")
         else:

@@ -18,6 +18,8 @@ from .policies import (
     QuantumPolicy,
     run_episode,
 )
+from .reward import ExpansionRegretReward, RewardFn
+from .state import EpisodeState
 
 ENV_IDS = ("qfp/DijkstraExpansion-v0", "qfp/FlightPath-v0")
 
@@ -28,5 +30,5 @@ for _id, _entry in zip(ENV_IDS, ("qfp_env.dijkstra_env:DijkstraExpansionEnv", "q
 __all__ = [
     "DijkstraExpansionEnv", "MaskedDiscrete", "EnvConfigError", "InvalidActionError", "FlightPathEnv", "FixedRoute",
     "PaperRoutes", "WindSampler", "make_generator", "ClassicalPolicy", "GreedyPolicy", "MinFinderPolicy",
-    "OptimalPolicy", "QuantumPolicy", "run_episode", "ENV_IDS",
+    "OptimalPolicy", "QuantumPolicy", "run_episode", "ENV_IDS", "ExpansionRegretReward", "RewardFn", "EpisodeState",
 ]

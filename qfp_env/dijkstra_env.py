@@ -32,8 +32,8 @@ import numpy as np
 from gymnasium import spaces
 
 from qfp_graph.kernel import path_from_pred, relax
-from qfp_graph.units import A320_CEILING_FT
 from qfp_graph.sssp import path_cost_kg
+from qfp_graph.units import A320_CEILING_FT
 
 from .errors import EnvConfigError, InvalidActionError
 from .generators import make_generator

@@ -30,11 +30,12 @@ MAX_EDGE_KG = 1e6
 
 class FlightPathEnv(gym.Env):
     """Keyword arguments: route, perturbations, wind (as for DijkstraExpansion-v0),
-    invalid_action ("raise" | "penalize"), invalid_penalty (kg-equivalent reward), render_mode."""
+    invalid_action ("penalize": the default, the episode ends with invalid_penalty | "raise"),
+    invalid_penalty (kg-equivalent reward), render_mode."""
 
     metadata = {"render_modes": ["ansi", "rgb_array"], "render_fps": 4}
 
-    def __init__(self, route=None, *, perturbations: int = 5, wind=None, invalid_action: str = "raise",
+    def __init__(self, route=None, *, perturbations: int = 5, wind=None, invalid_action: str = "penalize",
                  invalid_penalty: float = -1e4, render_mode: str | None = None):
         self.generator = make_generator(route, perturbations=perturbations, wind=wind)
         if invalid_action not in INVALID_POLICIES:

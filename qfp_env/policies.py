@@ -11,6 +11,7 @@ from __future__ import annotations
 import numpy as np
 
 from qfp_graph.minfinder import ClassicalMinFinder, MinFinder
+from qfp_quantum import QuantumMinFinder
 
 
 class MinFinderPolicy:
@@ -34,8 +35,6 @@ class ClassicalPolicy(MinFinderPolicy):
 def QuantumPolicy(backend: str = "emulator", method: str = "durr-hoyer", oracle: str = "marked", *,
                   seed: int | None = 0, **kwargs) -> MinFinderPolicy:
     """A MinFinderPolicy over qfp_quantum's QuantumMinFinder (any backend)."""
-    from qfp_quantum import QuantumMinFinder
-
     return MinFinderPolicy(QuantumMinFinder(backend, method, oracle, seed=seed, **kwargs))
 
 

@@ -2,38 +2,47 @@
 
 from __future__ import annotations
 
+import importlib
+
+import gymnasium as gym
 import numpy as np
 
 from .errors import EnvConfigError
 
 
+def _sb3(module: str):
+    """An sb3-contrib / torch module, or an error naming the ``rl`` extra."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        raise ImportError(f"MaskablePPO training needs {module}, which is not installed: pip install 'qfp[rl]'") from None
+
+
 def _make_env(route: str, seed: int):
-    import gymnasium as gym
-    from sb3_contrib.common.wrappers import ActionMasker
-
-    import qfp_env  # noqa: F401  (registers the ids)
-
+    ActionMasker = _sb3("sb3_contrib.common.wrappers").ActionMasker
     env = gym.make("qfp/DijkstraExpansion-v0", route=route)
     env.reset(seed=seed)
     return ActionMasker(env, lambda e: e.unwrapped.action_masks())
 
 
 def evaluate(model, env, episodes: int = 5, seed: int = 1000) -> dict:
-    """Mean expansions and mean fuel regret (relative excess over the optimum) of greedy play."""
-    from sb3_contrib.common.maskable.utils import get_action_masks
+    """Mean return, expansions and fuel regret (relative excess over the optimum) of deterministic play."""
+    get_action_masks = _sb3("sb3_contrib.common.maskable.utils").get_action_masks
 
-    expansions, regrets = [], []
+    returns, expansions, regrets = [], [], []
     for ep in range(episodes):
         obs, info = env.reset(seed=seed + ep)
-        done = False
+        done, total = False, 0.0
         while not done:
             action, _ = model.predict(obs, action_masks=get_action_masks(env), deterministic=True)
-            obs, _r, term, trunc, info = env.step(int(action))
+            obs, r, term, trunc, info = env.step(int(action))
+            total += r
             done = term or trunc
+        returns.append(total)
         expansions.append(info["expansions"])
         regrets.append(info.get("regret", np.nan))
-    return {"expansions": float(np.mean(expansions)), "regret": float(np.nanmean(regrets)),
-            "optimum_expansions": int(info["optimum_expansions"])}
+    return {"return": float(np.mean(returns)), "expansions": float(np.mean(expansions)),
+            "regret": float(np.nanmean(regrets)), "optimum_expansions": int(info["optimum_expansions"])}
 
 
 def train(route: str = "Philadelphia - Boston", steps: int = 2048, seed: int = 0, episodes: int = 5,
@@ -41,8 +50,8 @@ def train(route: str = "Philadelphia - Boston", steps: int = 2048, seed: int = 0
     """Train MaskablePPO for ``steps`` environment steps; returns evaluation before and after."""
     if steps < 1 or episodes < 1:
         raise EnvConfigError(f"steps and episodes must be >= 1, got {steps}, {episodes}")
-    import torch
-    from sb3_contrib import MaskablePPO
+    torch = _sb3("torch")
+    MaskablePPO = _sb3("sb3_contrib").MaskablePPO
 
     torch.manual_seed(seed)
     torch.set_num_threads(1)

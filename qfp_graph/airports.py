@@ -5,6 +5,8 @@ from __future__ import annotations
 from dataclasses import dataclass
 from functools import lru_cache
 
+import airportsdata
+
 from .errors import RouteError
 
 
@@ -23,8 +25,6 @@ class Airport:
 
 @lru_cache(maxsize=1)
 def _database() -> dict:
-    import airportsdata
-
     return airportsdata.load("ICAO")
 
 

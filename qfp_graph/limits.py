@@ -34,6 +34,6 @@ def check_mesh_size(layers: int, width: int) -> None:
     """Refuse a mesh over :data:`MAX_LAYERS` layers or :data:`MAX_EDGES` edges, naming its memory."""
     edges = mesh_edges(layers, width)
     if layers > MAX_LAYERS or edges > MAX_EDGES:
-        raise MeshError(f"a mesh of {layers} layers and {width} nodes per layer has {edges:,} edges and needs about "
+        raise MeshError(f"a mesh of {layers:,} layers and {width:,} nodes per layer has {edges:,} edges and needs about "
                         f"{edges * BYTES_PER_EDGE / 2**30:.1f} GiB; the limits are {MAX_LAYERS:,} layers and "
                         f"{MAX_EDGES:,} edges")

@@ -10,7 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
+import networkx as nx
 import numpy as np
+from scipy.sparse import csr_array
 
 from .errors import MeshError
 from .fuel import PaperCruiseModel, fuel_model, leg_fuel_kg
@@ -114,6 +116,12 @@ class FlightMesh:
         return _frozen(np.repeat(np.arange(self.num_layers), np.diff(self.layer_ptr)), np.int64)
 
     @property
+    def original_path(self) -> np.ndarray:
+        """(L,) node ids of the unperturbed route: the first node of every layer (the route's own
+        waypoints and midpoints; the perturbed copies follow it in its layer)."""
+        return self.layer_ptr[:-1].copy()
+
+    @property
     def layer_sizes(self) -> np.ndarray:
         return np.diff(self.layer_ptr)
 
@@ -165,8 +173,6 @@ class FlightMesh:
 
     def to_networkx(self):
         """A networkx.DiGraph with node attributes lat_deg, lon_deg, alt_ft, layer and edge 'weight' (kg)."""
-        import networkx as nx
-
         g = nx.DiGraph()
         layer = self.layer_of
         for i, (la, lo, h) in enumerate(self.positions):
@@ -176,8 +182,6 @@ class FlightMesh:
 
     def to_csr(self):
         """scipy.sparse.csr_array (V x V) of the weights (explicit zeros kept)."""
-        from scipy.sparse import csr_array
-
         return csr_array((self.weights, self.edge_dst, self.indptr), shape=(self.num_nodes, self.num_nodes))
 
     def __repr__(self) -> str:

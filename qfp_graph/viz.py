@@ -3,14 +3,26 @@ edges as one trace with NaN separators, each named path its own coloured trace, 
 
 from __future__ import annotations
 
-from pathlib import Path
-
 import numpy as np
 
+from .errors import QfpGraphError
 from .mesh import FlightMesh
+from .sssp import shortest_path
 
 PATH_COLORS = ("#2ca02c", "#d62728", "#ff7f0e", "#1f77b4", "#9467bd")  # paper: green original, red classical, orange quantum
 MAX_EDGES_DRAWN = 150_000
+
+
+class MissingExtraError(QfpGraphError, ImportError):
+    """Plotly is not installed: ``pip install 'qfp[viz]'``."""
+
+
+def require_plotly():
+    try:
+        import plotly.graph_objects as go
+    except ImportError:
+        raise MissingExtraError("mesh_figure needs plotly, which is not installed: pip install 'qfp[viz]'") from None
+    return go
 
 
 def _edge_xyz(mesh: FlightMesh, edges: np.ndarray):
@@ -28,9 +40,7 @@ def mesh_figure(mesh: FlightMesh, paths: dict[str, np.ndarray] | None = None, wi
     """A plotly Figure. ``paths`` maps a legend name to node ids; ``wind`` is a WindField drawn as
     cones at up to 150 nodes; ``distances_kg`` (default: the least-fuel distances) shows in hover
     text. Meshes with more than ``max_edges`` edges draw a seeded sample of them (the legend says so)."""
-    import plotly.graph_objects as go
-
-    from .sssp import shortest_path
+    go = require_plotly()
 
     if distances_kg is None:
         distances_kg = shortest_path(mesh, "dag").distances_kg
@@ -72,10 +82,3 @@ def mesh_figure(mesh: FlightMesh, paths: dict[str, np.ndarray] | None = None, wi
                       legend={"x": 0.0, "y": 1.0}, margin={"l": 0, "r": 0, "t": 40, "b": 0})
     return fig
 
-
-def write_mesh_html(fig, path: str | Path) -> Path:
-    """Self-contained HTML: plotly.js is embedded, so the page opens with no network."""
-    out = Path(path)
-    out.parent.mkdir(parents=True, exist_ok=True)
-    fig.write_html(out, include_plotlyjs=True, full_html=True, div_id="qfp-mesh")
-    return out

@@ -26,6 +26,7 @@ from .errors import CapacityError, QuantumError
 from .extras import require
 from .gates import GATES
 from .ir import Circuit
+from .limits import check_shots
 
 BACKENDS = ("emulator", "cirq", "cirq-dm", "qsim", "qiskit-aer", "qiskit-aer-dm", "braket-sv", "braket-dm")
 DENSITY_MATRIX = {"cirq-dm", "qiskit-aer-dm", "braket-dm"}
@@ -33,20 +34,6 @@ DENSITY_MATRIX = {"cirq-dm", "qiskit-aer-dm", "braket-dm"}
 NEEDS = {"cirq": "cirq", "cirq-dm": "cirq", "qsim": "qsimcirq", "qiskit-aer": "qiskit_aer", "qiskit-aer-dm": "qiskit_aer",
          "braket-sv": "braket.devices", "braket-dm": "braket.devices"}
 MAX_DM_QUBITS = 12
-#: Shots per circuit. Simulators hold every shot's outcome (Cirq: shots x qubits bytes; the emulator
-#: and Braket path: 8 bytes a shot) before counting, so 10^7 shots take up to about 0.3 GiB.
-MAX_SHOTS = 10_000_000
-BYTES_PER_SHOT = 32
-
-
-def check_shots(shots) -> int:
-    """``shots`` as an int in [1, MAX_SHOTS], or a QuantumError naming the limit and the memory."""
-    if isinstance(shots, bool) or not isinstance(shots, int | np.integer) or shots < 1:
-        raise QuantumError(f"shots must be an integer >= 1, got {shots!r}")
-    if shots > MAX_SHOTS:
-        raise QuantumError(f"shots={shots:,} would hold about {shots * BYTES_PER_SHOT / 2**30:.1f} GiB of outcomes; "
-                           f"the limit is {MAX_SHOTS:,} shots per circuit (run several circuits for more)")
-    return int(shots)
 
 
 def _memory_bytes() -> int:

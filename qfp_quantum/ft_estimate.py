@@ -23,6 +23,7 @@ import contextlib
 import io
 from dataclasses import dataclass
 
+from .emit import emit
 from .errors import QuantumError
 from .ir import Circuit
 
@@ -75,8 +76,6 @@ def fault_tolerant_estimate(circuit: Circuit, preset: str = "superconducting", *
     from qdk.qre.application import OpenQASMApplication
     from qdk.qre.models import Litinski19Factory, SurfaceCode
     from qdk.qre.property_keys import CODE_CYCLE_TIME
-
-    from .emit import emit
 
     said = io.StringIO()
     with contextlib.redirect_stdout(said):  # qdk prints its reasons when nothing fits the budget

@@ -58,6 +58,10 @@ class GateDef:
             np.allclose(m, np.diag(np.diag(m))) for m in (self.unitary((0.3,) * self.params),
                                                           self.unitary((1.1,) * self.params)))
         object.__setattr__(self, "diagonal", bool(diag))
+        if self.matrix is not None and self.inverse is None and not self.params:
+            m = self.unitary()
+            if not np.allclose(m @ m, np.eye(m.shape[0])):
+                raise GateError(f"gate {self.name} is not its own inverse: declare inverse= (the adjoint's name)")
 
     @property
     def is_unitary(self) -> bool:

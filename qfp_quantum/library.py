@@ -20,6 +20,7 @@ import numpy as np
 
 from .errors import OracleError
 from .ir import Circuit, CircuitBuilder, Op, inverse_ops, make_op
+from .limits import check_circuit_values
 from .quantize import Quantized, check_threshold, check_values, quantize
 
 ORACLES = ("marked", "comparator")
@@ -197,6 +198,7 @@ def marking_oracle(values, threshold, *, oracle: str = "marked", phase: bool = T
     (register ``flag``) is XOR-ed with [v_i < threshold] (checkable by :func:`basis_simulate`)."""
     _check_oracle(oracle)
     v = check_values(values)
+    check_circuit_values(v.size, oracle)
     t = check_threshold(threshold)
     q = quantize(v, bits) if oracle == "comparator" else None
     b = CircuitBuilder(f"oracle_{oracle}")
@@ -227,6 +229,7 @@ class GroverTemplate:
         if isinstance(iterations, bool) or not isinstance(iterations, int | np.integer) or iterations < 0:
             raise OracleError(f"iterations must be an integer >= 0, got {iterations!r}")
         self.values = check_values(values)
+        check_circuit_values(self.values.size, oracle)
         self.oracle, self.iterations, self.measure = oracle, int(iterations), measure
         self.q = quantize(self.values, bits) if oracle == "comparator" else None
         b = CircuitBuilder("template")

@@ -16,13 +16,15 @@ shots = circuits x shots per circuit.
 from __future__ import annotations
 
 import math
+import random
 from dataclasses import dataclass, field
 
 import numpy as np
 
-from .backends import BACKENDS, check_shots, emulate_counts, run
+from .backends import BACKENDS, emulate_counts, run
 from .errors import QuantumError
 from .library import ORACLES, GroverTemplate, index_qubits
+from .limits import check_circuit_values, check_emulated_values, check_shots
 from .quantize import check_values
 
 METHODS = ("durr-hoyer", "paper")
@@ -81,6 +83,10 @@ def _check(values, backend, method, oracle, shots):
     if oracle not in ORACLES:
         raise QuantumError(f"unknown oracle style {oracle!r}; allowed: {ORACLES}")
     check_shots(shots)
+    if backend == "emulator":
+        check_emulated_values(v.size)
+    else:
+        check_circuit_values(v.size, oracle)
     return v
 
 
@@ -177,8 +183,6 @@ def _durr_hoyer_emulated(v: np.ndarray, y: int, limit: int, cap: float, n_index:
     sin^2((2k+1) theta); a hit is uniform over the marked indices. An unmarked outcome never
     improves the threshold, so which unmarked index it was need not be drawn.
     """
-    import random
-
     rand = random.Random(int(rng.integers(2**63))).random
     size = 2**n_index
     history = [y]

@@ -13,7 +13,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.progress import Progress
 
-from qfp_quantum.count_table import count_rows, markdown, write_rows
+from qfp_app.count_table import count_rows, markdown, write_rows
 
 
 def main(argv=None) -> int:

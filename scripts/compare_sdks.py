@@ -12,7 +12,7 @@ from pathlib import Path
 
 from rich.progress import Progress
 
-from qfp_quantum.compare import classical_min_times, durr_hoyer_rounds, sweep, write
+from qfp_app.sdk_sweep import classical_min_times, durr_hoyer_rounds, sweep, write
 
 
 def main(argv=None) -> int:

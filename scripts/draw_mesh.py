@@ -9,8 +9,10 @@ from __future__ import annotations
 
 import argparse
 
-from qfp_graph import JetStreamWind, UniformWind, build_mesh, load_route, paper_route
-from qfp_graph.mesh_page import write_mesh_page
+from qfp_app.mesh_page import write_mesh_page
+from qfp_graph import JetStreamWind, UniformWind, build_mesh
+from qfp_graph.paper import route_spec
+from qfp_quantum import QuantumMinFinder
 
 
 def main(argv=None) -> int:
@@ -23,19 +25,11 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="out/mesh.html")
     ap.add_argument("--screenshot", default=None, help="PNG path (needs Debian's chromium)")
     args = ap.parse_args(argv)
-    try:
-        pr = paper_route(args.route)
-        route, mid = load_route(pr.origin, pr.destination, waypoints=pr.waypoints), pr.midpoints
-    except ValueError:
-        o, d = args.route.split("-")
-        route, mid = load_route(o.strip(), d.strip()), 0
+    spec = route_spec(args.route)
     wind = {"none": None, "jet": JetStreamWind(), "west": UniformWind.from_direction(60, 270)}[args.wind]
-    mesh = build_mesh(route, perturbations=args.perturbations, midpoints=mid, seed=args.seed, wind=wind)
-    finder = None
-    if args.quantum != "none":
-        from qfp_quantum import QuantumMinFinder
-
-        finder = QuantumMinFinder(args.quantum, seed=args.seed)
+    mesh = build_mesh(spec.route(), perturbations=args.perturbations, midpoints=spec.midpoints, seed=args.seed,
+                      wind=wind)
+    finder = None if args.quantum == "none" else QuantumMinFinder(args.quantum, seed=args.seed)
     files = write_mesh_page(mesh, args.out, wind=wind, min_finder=finder, screenshot=args.screenshot)
     print("wrote", ", ".join(str(f) for f in files))
     return 0

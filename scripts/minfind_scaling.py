@@ -11,7 +11,7 @@ from pathlib import Path
 
 from rich.progress import Progress
 
-from qfp_quantum.scaling import fit, scaling_rows, write
+from qfp_app.scaling import fit, scaling_rows, write
 
 
 def main(argv=None) -> int:

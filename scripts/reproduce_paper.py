@@ -10,8 +10,8 @@ import argparse
 
 from rich.progress import Progress
 
+from qfp_app.reproduce import report
 from qfp_graph import PAPER_ROUTES
-from qfp_reports.reproduce import report
 
 
 def main(argv=None) -> int:

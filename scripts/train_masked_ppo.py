@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Train sb3-contrib MaskablePPO on qfp/DijkstraExpansion-v0 and print expansions and fuel regret
-before and after. Needs the rl extra: QFP_EXTRAS=test,rl ./scripts/test installs it.
+before and after. Needs the rl extra (./scripts/test installs qfp[all,test]).
 
 Usage: .venv/bin/python scripts/train_masked_ppo.py [--route "Philadelphia - Boston"] [--steps 20000]
 """

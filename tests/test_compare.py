@@ -3,7 +3,14 @@ import subprocess
 import sys
 from pathlib import Path
 
-from qfp_quantum.compare import classical_min_times, sweep
+import numpy as np
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from qfp_app.sdk_sweep import _loop_argmin, classical_min_times, sweep
+from qfp_quantum import gate_counts, grover_round, qiskit_counts
+
+from .images import assert_drawn
 
 
 def test_compare_sdks_quick(tmp_path):
@@ -29,17 +36,31 @@ def test_compare_sdks_quick(tmp_path):
     refused = [r for r in sims if "refused" in r]
     assert refused and all(r["qubits"] > 12 and r["framework"].endswith("dm") for r in refused)
     for name in ("gate_counts.png", "run_times.png", "modality_times.png", "superconducting_vs_classical.png"):
-        assert (tmp_path / name).read_bytes()[:4] == b"\x89PNG"
+        assert_drawn(tmp_path / name, size=None, min_colors=50, min_ink=0.03)
     assert (tmp_path / "compare.csv").read_text().count("\n") == len(rows) + 1
 
 
 def test_sweep_rows_without_ft():
-    rows = sweep((4,), ("marked",), shots=50, backends=("emulator",), qiskit_levels=(0,), ft=False)
+    """The sweep's count rows are what the counters say for the same circuit (a quarter of N marked)."""
+    rows = sweep((8,), ("marked",), shots=50, backends=("emulator",), qiskit_levels=(0,), ft=False)
     assert {r["framework"] for r in rows if r["kind"] == "emit"} == {"cirq", "qiskit", "braket", "qasm3"}
-    assert all(r["seconds"] > 0 for r in rows if r["kind"] == "emit")
+    values = np.random.default_rng(0).permutation(8).astype(float)
+    c = grover_round(values, 2.0, 1)
+    by = {r["framework"]: r for r in rows if r["kind"] == "counts"}
+    ref = gate_counts(c, basis="clifford+t")
+    assert (by["qfp:logical-and"]["t_count"], by["qfp:logical-and"]["cnot_count"]) == (ref.t_count, ref.cnot_count)
+    assert by["qiskit:O0"]["t_count"] == qiskit_counts(c, optimization_level=0).t_count
+    sim = next(r for r in rows if r["kind"] == "simulate")
+    assert sim["success_fraction"] == 1.0 and sim["qubits"] == c.num_qubits
+
+
+@given(st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=1, max_size=50))
+@settings(max_examples=50, deadline=None)
+def test_classical_baselines_compute_the_argmin(values):
+    assert _loop_argmin(values) == int(np.argmin(values))
 
 
 def test_classical_baseline_rows():
     rows = classical_min_times((4, 64))
-    assert {r["method"] for r in rows} == {"python loop", "built-in min", "numpy.argmin"}
-    assert all(r["seconds"] > 0 for r in rows)
+    assert {(r["N"], r["method"]) for r in rows} == {(n, m) for n in (4, 64)
+                                                     for m in ("python loop", "built-in min", "numpy.argmin")}

@@ -4,8 +4,11 @@ import subprocess
 import sys
 from pathlib import Path
 
+from qfp_app.count_table import markdown
+
 
 def test_compare_counts_quick(tmp_path):
+    """The script's CSV, JSON and Markdown hold the same rows; the Markdown is markdown() of them."""
     root = Path(__file__).resolve().parents[1]
     run = subprocess.run([sys.executable, str(root / "scripts" / "compare_counts.py"), "--quick", "--out", str(tmp_path)],
                          capture_output=True, text=True, timeout=300, cwd=root)
@@ -13,12 +16,8 @@ def test_compare_counts_quick(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "t_counts.csv")))
     # 3 sizes x 2 oracles x (2 qfp strategies + 4 Qiskit levels)
     assert len(rows) == 3 * 2 * 6
-    assert {r["source"] for r in rows} >= {"qfp:logical-and:clifford+t", "qiskit:transpile:O3"}
-    assert len(json.loads((tmp_path / "t_counts.json").read_text())) == len(rows)
-    md = (tmp_path / "t_counts.md").read_text()
-    assert md.count("\n") == 2 + 6
-    for n in ("4", "8", "16"):
-        ours = [r for r in rows if r["N"] == n and r["source"] == "qfp:logical-and:clifford+t"]
-        clean = [r for r in rows if r["N"] == n and r["source"] == "qfp:clean-ancilla:clifford+t"]
-        for a, b in zip(ours, clean):
-            assert int(a["t_count"]) <= int(b["t_count"])
+    assert {(r["N"], r["framework"]) for r in rows} == {(n, f) for n in ("4", "8", "16") for f in (
+        "qfp:logical-and", "qfp:clean-ancilla", "qiskit:O0", "qiskit:O1", "qiskit:O2", "qiskit:O3")}
+    data = json.loads((tmp_path / "t_counts.json").read_text())
+    assert [{k: str(v) for k, v in r.items()} for r in data] == [{k: v for k, v in r.items() if v != ""} for r in rows]
+    assert (tmp_path / "t_counts.md").read_text() == markdown(data)

@@ -1,7 +1,9 @@
 import csv
 
-from qfp_graph.demo import main
-from qfp_graph.report import paper_route_rows, routes_markdown
+from qfp_app.demo import main
+from qfp_app.tables import paper_route_rows, routes_markdown
+
+from .images import assert_drawn
 
 
 def test_demo_writes_outputs(tmp_path, capsys):
@@ -12,8 +14,9 @@ def test_demo_writes_outputs(tmp_path, capsys):
     for model in ("paper", "openap"):
         costs = {float(r["fuel_kg"]) for r in rows if r["fuel_model"] == model}
         assert len({round(c, 6) for c in costs}) == 1  # every method finds the same fuel
-    png = (tmp_path / "demo_mesh.png").read_bytes()
-    assert png[:8] == b"\x89PNG\r\n\x1a\n" and len(png) > 20_000
+    assert_drawn(tmp_path / "demo_mesh.png", size=(605, 990), min_colors=100, min_ink=0.1)
+    assert_drawn(tmp_path / "mesh_screenshot.png", size=(800, 1280), min_colors=200, min_ink=0.05)
+    assert "Plotly.newPlot" in (tmp_path / "mesh.html").read_text()
     assert "New York - Chicago" in capsys.readouterr().out
 
 

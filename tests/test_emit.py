@@ -16,6 +16,7 @@ from qfp_quantum import (
     marking_oracle,
     qiskit_counts,
     sdk_unitary,
+    unitary,
 )
 from qfp_quantum.counts import braket_counts, cirq_counts
 from qfp_quantum.library import diffusion_ops
@@ -34,10 +35,13 @@ def random_circuits(draw, max_qubits=5, max_ops=25):
     n = draw(st.integers(1, max_qubits))
     ops = []
     for _ in range(draw(st.integers(0, max_ops))):
-        kind = draw(st.sampled_from(["one", "two", "ccx", "mc"] if n >= 3 else ["one", "two"] if n == 2 else ["one"]))
+        kind = draw(st.sampled_from(["one", "rz", "two", "ccx", "mc"] if n >= 3 else ["one", "rz", "two"] if n == 2
+                                    else ["one", "rz"]))
         qs = draw(st.permutations(range(n)))
         if kind == "one":
             ops.append(make_op(draw(st.sampled_from(ONE)), qs[0]))
+        elif kind == "rz":
+            ops.append(make_op("RZ", qs[0], params=(draw(st.floats(-7, 7, allow_nan=False)),)))
         elif kind == "two":
             ops.append(make_op(draw(st.sampled_from(["CX", "CZ", "SWAP"])), (qs[0], qs[1])))
         elif kind == "ccx":
@@ -52,7 +56,7 @@ def random_circuits(draw, max_qubits=5, max_ops=25):
 @given(random_circuits())
 @settings(max_examples=40, deadline=None)
 def test_random_circuits_same_unitary_in_every_sdk(circuit):
-    ref = circuit.unitary()
+    ref = unitary(circuit)
     for sdk in SDKS:
         assert _same(sdk_unitary(circuit, sdk), ref), sdk
 
@@ -75,7 +79,7 @@ def _builders():
 def test_every_builder_same_unitary(name, sdk):
     c = _builders()[name]
     assert c.num_qubits <= 12
-    assert _same(sdk_unitary(c, sdk), c.unitary())
+    assert _same(sdk_unitary(c, sdk), unitary(c))
 
 
 def test_qasm3_dialects():
@@ -90,7 +94,8 @@ def test_measured_round_emits_everywhere():
     assert emit(c, "qiskit").num_clbits == 2
     assert len(emit(c, "cirq").all_measurement_key_names()) == 2
     assert "measure" in emit(c, "qasm3")
-    assert len(emit(c, "braket").instructions) > 0
+    zeros = sum(v == 0 for op in c.ops for v in op.control_values)
+    assert len(emit(c, "braket").instructions) == len(c.ops) + 2 * zeros
 
 
 def test_feed_forward_is_refused_by_braket_and_kept_elsewhere():
@@ -133,19 +138,48 @@ def test_t_counts_beat_qiskit_transpile():
     assert ours.cnot_count < theirs.cnot_count
 
 
-def test_counts_structure_and_sdk_views():
-    c = grover_round([3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0], 2.5, 1)
+@given(st.integers(5, 200), st.integers(1, 6), st.integers(1, 3))
+@settings(max_examples=40, deadline=None)
+def test_marked_round_counts_follow_the_construction(n_values, marked, iterations):
+    """Per iteration, M + 1 MCZs of n - 1 controls (M oracle terms and the diffusion); the logical-AND
+    lowering spends n - 2 ANDs on each (4 T, 6 CX) and uncomputes them with 0 T; the paper basis
+    writes each CZ (one per MCZ, one per uncomputed AND) as H CX H. Clean ancillas: 2(n-1) - 3 Toffolis
+    of 7 T per MCZ."""
+    marked = min(marked, n_values - 1)
+    c = grover_round(np.arange(n_values, dtype=float), marked - 0.5, iterations)
+    n = int(np.ceil(np.log2(n_values)))
+    mcz = iterations * (marked + 1)
+    assert gate_counts(c, basis=None).gates["MCZ"] == mcz
+    ct = gate_counts(c, basis="clifford+t")
+    assert (ct.t_count, ct.cnot_count) == (mcz * 4 * (n - 2), mcz * 6 * (n - 2))
     paper = gate_counts(c, basis="paper")
     assert "TDG" not in paper.gates and "SDG" not in paper.gates  # counted as T, S
-    assert paper.t_count == paper.gates.get("T", 0)
-    assert paper.total == sum(paper.gates.values()) and paper.depth > 0
-    raw = gate_counts(c, basis=None)
-    assert raw.gates["MCZ"] >= 1
-    assert cirq_counts(c).cnot_count > 0
-    assert braket_counts(c).total > 0
-    # Logical-AND never costs more T than the clean-ancilla Toffoli ladder.
-    clean = gate_counts(c, basis="clifford+t", strategy="clean-ancilla")
-    assert gate_counts(c, basis="clifford+t").t_count <= clean.t_count
+    assert paper.gates["T"] == paper.t_count == ct.t_count
+    assert paper.cnot_count == mcz * (7 * (n - 2) + 1)
+    assert gate_counts(c, basis="clifford+t", strategy="clean-ancilla").t_count == mcz * 7 * (2 * (n - 1) - 3)
+
+
+@pytest.mark.parametrize("n_values", [6, 8, 16, 40])
+def test_qfp_counts_equal_qiskits_count_of_the_same_lowered_circuit(n_values):
+    """An independent counter: Qiskit's count_ops of the emitted clean-ancilla Clifford+T circuit."""
+    c = grover_round(np.arange(n_values, dtype=float), 2.5, 1, oracle="comparator")
+    low = lower(c, strategy="clean-ancilla", basis="clifford+t")
+    ours = gate_counts(c, basis="clifford+t", strategy="clean-ancilla")
+    theirs = emit(low, "qiskit").count_ops()
+    assert ours.t_count == theirs.get("t", 0) + theirs.get("tdg", 0)
+    assert ours.cnot_count == theirs.get("cx", 0)
+    assert ours.depth == emit(low, "qiskit").depth()
+
+
+def test_sdk_count_views_follow_the_emitted_circuit():
+    c = grover_round([3.0, 1.0, 4.0, 1.0, 5.0, 9.0, 2.0, 6.0], 2.5, 1)
+    # Braket writes each open control as an X pair around the gate, everything else 1:1.
+    zeros = sum(v == 0 for op in c.ops for v in op.control_values)
+    ir = c.count_ops()
+    assert braket_counts(c).gates == {"h": ir["H"], "x": ir["X"] + 2 * zeros, "c2-z": ir["MCZ"], "measure": ir["MEAS_Z"]}
+    # Cirq's CZ gateset: a ladder of k CX on distinct pairs is k two-qubit gates.
+    ladder = Circuit(5, tuple(make_op("CX", (q, q + 1)) for q in range(4)))
+    assert cirq_counts(ladder).cnot_count == 4
 
 
 @given(random_circuits())
@@ -155,4 +189,4 @@ def test_qiskit_simulator_native_form_same_unitary(circuit):
 
     from qfp_quantum.emit.to_qiskit import to_qiskit
 
-    assert _same(Operator(to_qiskit(circuit, simulator_native=True)).data, circuit.unitary())
+    assert _same(Operator(to_qiskit(circuit, simulator_native=True)).data, unitary(circuit))

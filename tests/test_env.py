@@ -9,6 +9,7 @@ import qfp_env
 from qfp_env import (
     ClassicalPolicy,
     EnvConfigError,
+    ExpansionRegretReward,
     GreedyPolicy,
     InvalidActionError,
     OptimalPolicy,
@@ -22,12 +23,14 @@ IDS = list(qfp_env.ENV_IDS)
 
 
 @pytest.mark.parametrize("env_id", IDS)
-def test_check_env_unwrapped_and_made(env_id):
-    # Gymnasium's determinism check samples its action *before* a reset, which a masked action space
-    # cannot make valid; the penalize policy turns that into a legal (terminal) step.
-    check_env(gym.make(env_id, invalid_action="penalize").unwrapped)
+def test_check_env_on_default_kwargs(env_id):
+    """Gymnasium's and Stable-Baselines3's checkers on ``gym.make(id)`` with no keyword argument."""
+    from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+    check_env(gym.make(env_id).unwrapped)
     with pytest.warns(UserWarning, match="different from the unwrapped"):
-        check_env(gym.make(env_id, invalid_action="penalize"))
+        check_env(gym.make(env_id))
+    sb3_check_env(gym.make(env_id), warn=True)
 
 
 @pytest.mark.parametrize("env_id", IDS)
@@ -85,18 +88,24 @@ def test_action_space_sample_respects_mask():
 
 
 def test_invalid_action_policies():
-    env = gym.make("qfp/DijkstraExpansion-v0")
+    """Default: the episode ends with the penalty (PettingZoo's classic games); "raise" for debugging."""
+    env = gym.make("qfp/DijkstraExpansion-v0", invalid_action="raise")
     env.reset(seed=0)
     with pytest.raises(InvalidActionError, match=r"action 5 is not a frontier node; allowed now: \[0\]"):
         env.step(5)
-    pen = gym.make("qfp/DijkstraExpansion-v0", invalid_action="penalize", invalid_penalty=-7.0)
+    pen = gym.make("qfp/DijkstraExpansion-v0", invalid_penalty=-7.0)
     pen.reset(seed=0)
     _, r, term, trunc, info = pen.step(5)
     assert (r, term, trunc, info["invalid_action"]) == (-7.0, True, False, True)
-    fp = gym.make("qfp/FlightPath-v0")
+    assert "action 5 is not a frontier node" in info["message"]
+    fp = gym.make("qfp/FlightPath-v0", invalid_action="raise")
     fp.reset(seed=0)
     with pytest.raises(InvalidActionError, match="not a node of the next layer"):
         fp.step(-1)
+    fpen = gym.make("qfp/FlightPath-v0")
+    fpen.reset(seed=0)
+    _, r, term, _, info = fpen.step(99)
+    assert (r, term, info["invalid_action"]) == (-1e4, True, True)
 
 
 def test_reset_seed_draws_the_episode():
@@ -162,8 +171,13 @@ def test_render_modes():
     [
         ({"route": "Atlantis - Boston"}, "unknown route 'Atlantis - Boston'"),
         ({"route": "KXYZ-KBOS"}, "unknown ICAO airport code 'KXYZ'"),
-        ({"perturbations": -1}, "perturbations must be an integer >= 0"),
+        ({"perturbations": -1}, r"perturbations must be an integer in \[0, inf\], got -1"),
+        ({"perturbations": 10**5}, r"nodes per layer has .* edges and needs about .* GiB"),
         ({"capacity": 10}, "capacity must be an integer >= the largest mesh's 128 nodes"),
+        ({"capacity": 10**9}, r"capacity 1,000,000,000 nodes would need about .* MiB per environment; the limit"),
+        ({"reward": 3}, "reward must be callable"),
+        ({"reward": ExpansionRegretReward(), "step_reward": -2.0}, "either reward= or step_reward"),
+        ({"step_reward": float("nan")}, "step_reward must be finite"),
         ({"invalid_action": "ignore"}, "invalid_action must be one of"),
         ({"render_mode": "svg"}, "render_mode must be one of"),
         ({"wind": "storm"}, "wind kind must be"),
@@ -173,6 +187,32 @@ def test_render_modes():
 def test_bad_kwargs_raise_at_make(kwargs, match):
     with pytest.raises(EnvConfigError, match=match):
         gym.make("qfp/DijkstraExpansion-v0", **kwargs)
+
+
+def test_reward_is_an_object_passed_in():
+    """A custom RewardFn sees the episode state; the default's parts add up to the reward."""
+    seen = []
+
+    def fuel_only(state, action, terminated):
+        seen.append((state.steps, action, terminated))
+        return (-state.path_kg if terminated else 0.0), {"fuel_reward": terminated}
+
+    env = gym.make("qfp/DijkstraExpansion-v0", route="Philadelphia - Boston", reward=fuel_only)
+    out = run_episode(env, ClassicalPolicy(), seed=0)
+    assert out["reward"] == pytest.approx(-out["info"]["path_kg"]) and out["info"]["fuel_reward"] is True
+    assert [s for s, _, _ in seen] == list(range(1, out["steps"] + 1)) and seen[-1][2]
+    assert isinstance(env.unwrapped.state, qfp_env.EpisodeState) and env.unwrapped.state.steps == out["steps"]
+    default = gym.make("qfp/DijkstraExpansion-v0", route="Philadelphia - Boston", step_reward=-0.5, regret_coef=10.0)
+    obs, info = default.reset(seed=0)
+    rng, total, parts = np.random.default_rng(1), 0.0, 0.0
+    while True:
+        obs, r, term, trunc, info = default.step(int(rng.choice(np.flatnonzero(obs["action_mask"]))))
+        total += r
+        parts += info["step_reward"] + info.get("regret_reward", 0.0)
+        if term or trunc:
+            break
+    assert term and total == pytest.approx(parts)
+    assert info["regret_reward"] == pytest.approx(-10.0 * info["regret"]) and info["regret"] > 0
 
 
 def test_capacity_padding():
@@ -201,14 +241,19 @@ def test_paper_routes_generator_validates():
         PaperRoutes([])
 
 
-def test_masked_ppo_smoke():
-    """sb3-contrib MaskablePPO trains a few hundred steps (the rl extra; scripts/test installs it)."""
+def test_masked_ppo_training_improves_the_return():
+    """sb3-contrib MaskablePPO (the rl extra), 1024 steps on a fixed seed: the evaluated return after
+    training beats the untrained policy's (measured: -106 before, about -24 after: far fewer
+    expansions for a few % of fuel regret)."""
     from qfp_env.train import train
 
-    res = train("Philadelphia - Boston", steps=256, episodes=2, n_steps=128)
-    for when in ("before", "after"):
-        assert res[when]["expansions"] >= 9  # at least one node per layer
-        assert np.isfinite(res[when]["regret"]) and res[when]["regret"] >= -1e-12
+    res = train("Philadelphia - Boston", steps=1024, episodes=3, n_steps=256)
+    before, after = res["before"], res["after"]
+    assert after["return"] > before["return"] + 20
+    assert after["expansions"] < before["expansions"]
+    for r in (before, after):
+        assert r["expansions"] >= 9  # at least one node per layer
+        assert r["regret"] >= -1e-12
 
 
 class _OneMesh:

@@ -13,26 +13,39 @@ from qfp_graph import (
 )
 from qfp_graph.atmosphere import isa_density_kg_m3
 from qfp_graph.fuel import A320_TAS_MS, DEFAULT_MASS_KG, edge_fuel_kg
+from qfp_graph.geo import M_PER_DEG_LAT
+from qfp_graph.units import FT_TO_M
 from qfp_graph.wind import ground_speed_ms
 
 OPENAP = OpenAPModel()
 CRUISE = dict(tas_ms=A320_TAS_MS, gamma_rad=0.0)
 
 
-def test_isa_density_reference_values():
-    # ICAO standard atmosphere: 1.2250 (0 ft), 0.7364 (5 km = 16404 ft), 0.3639 (11 km = 36089 ft).
-    np.testing.assert_allclose(isa_density_kg_m3([0.0, 16_404.2, 36_089.2]), [1.2250, 0.7364, 0.3639], rtol=2e-3)
+#: ICAO Doc 7488 (Manual of the ICAO Standard Atmosphere) density, kg/m^3, at geopotential altitude m.
+ICAO_DENSITY = {0: 1.2250, 5_000: 0.73612, 10_000: 0.41271, 11_000: 0.36392, 12_000: 0.31083}
+
+
+def test_isa_against_icao_table_and_openap():
+    """qfp's ISA is within 2e-5 of ICAO's table; OpenAP's aero.density (rounded constants) is 1e-4 to
+    3e-4 off at cruise levels, which is why qfp keeps its own (it would move every fuel weight)."""
+    import openap.aero
+
+    h_m = np.array(list(ICAO_DENSITY), dtype=float)
+    table = np.array(list(ICAO_DENSITY.values()))
+    np.testing.assert_allclose(isa_density_kg_m3(h_m / FT_TO_M), table, rtol=2e-5)
+    openap_err = np.abs(openap.aero.density(h_m[1:]) / table[1:] - 1)
+    assert np.all(openap_err > 1e-4)
 
 
 @pytest.mark.parametrize("alt_ft", [30_000, 33_000, 35_000, 37_000])
 def test_models_agree_at_cruise(alt_ft):
-    """Stated tolerance: with induced drag added the paper model is within 25 % of OpenAP at cruise;
-    as printed in the paper (clean drag only) it burns 40-60 % of OpenAP's fuel flow."""
+    """With induced drag added the paper model burns 14-16 % less than OpenAP at FL300-FL370 (within
+    the 20 % the docstring states); as printed in the paper (clean drag only) it burns 47-58 %."""
     ref = OPENAP.fuel_flow_kg_s(mass_kg=DEFAULT_MASS_KG, alt_ft=alt_ft, **CRUISE)
     full = PaperCruiseModel(induced_drag=True).fuel_flow_kg_s(mass_kg=DEFAULT_MASS_KG, alt_ft=alt_ft, **CRUISE)
     clean = PaperCruiseModel().fuel_flow_kg_s(mass_kg=DEFAULT_MASS_KG, alt_ft=alt_ft, **CRUISE)
-    assert full == pytest.approx(ref, rel=0.25)
-    assert 0.4 <= clean / ref <= 0.6
+    assert -0.20 <= full / ref - 1 <= -0.10
+    assert 0.45 <= clean / ref <= 0.60
     # Plausible A320 cruise burn: 2000-3200 kg/h.
     assert 2000 <= ref * 3600 <= 3200
 
@@ -42,7 +55,7 @@ def test_models_agree_at_cruise(alt_ft):
 @settings(max_examples=20, deadline=None)
 def test_fuel_grows_with_distance(model, d1, scale, alt):
     start = np.array([[40.0, -80.0, alt]])
-    dlon = lambda d: d / (111_320 * np.cos(np.radians(40.0)))  # noqa: E731
+    dlon = lambda d: d / (M_PER_DEG_LAT * np.cos(np.radians(40.0)))  # noqa: E731
     f1 = leg_fuel_kg(start, np.array([[40.0, -80.0 + dlon(d1), alt]]), model)
     f2 = leg_fuel_kg(start, np.array([[40.0, -80.0 + dlon(d1 * scale), alt]]), model)
     assert f2[0] > f1[0] > 0

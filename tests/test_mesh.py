@@ -5,6 +5,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from qfp_graph import PAPER_ROUTES, FlightMesh, MeshError, build_mesh, load_route, synthetic_mesh
+from qfp_graph.geo import great_circle_m
 from qfp_graph.mesh import complete_edges, insert_midpoints
 
 
@@ -40,10 +41,12 @@ def test_structure_matches_networkx(n_wp, p, seed):
     assert g.number_of_edges() == mesh.num_edges
     layer = mesh.layer_of
     assert all(layer[v] == layer[u] + 1 for u, v in g.edges)
-    # The original route is node ptr[i] of each layer.
-    orig = mesh.positions[mesh.layer_ptr[1:-2]]
     assert np.all(mesh.weights > 0)
-    assert orig.shape == (mesh.num_layers - 2, 3)
+    # The original route (waypoints and midpoints, unperturbed) is the first node of every layer.
+    wps = insert_midpoints(route, 2)
+    expect = np.array([[w.lat_deg, w.lon_deg, w.alt_ft] for w in wps])
+    np.testing.assert_array_equal(mesh.positions[mesh.original_path], expect)
+    assert [mesh.idents[i] for i in mesh.original_path] == [w.ident for w in wps]
 
 
 def test_perturbations_are_seeded_and_bounded():
@@ -62,11 +65,26 @@ def test_perturbations_are_seeded_and_bounded():
         assert np.all((layer[:, 2] >= 0) & (layer[:, 2] <= 41_000))
 
 
-def test_midpoints_split_the_longest_leg():
-    route = load_route("KPHL", "KBOS", waypoints=3)
-    wps = insert_midpoints(route, 4)
-    assert len(wps) == 7 and sum(w.kind == "midpoint" for w in wps) == 4
-    with pytest.raises(MeshError, match="midpoints must be an integer >= 0"):
+def _legs_m(wps):
+    p = np.array([[w.lat_deg, w.lon_deg] for w in wps])
+    return great_circle_m(p[:-1, 0], p[:-1, 1], p[1:, 0], p[1:, 1])
+
+
+@pytest.mark.parametrize("route_pair,waypoints", [(("KPHL", "KBOS"), 3), (("KJFK", "EGLL"), 6)])
+def test_midpoints_split_the_longest_leg(route_pair, waypoints):
+    """Inserting one midpoint at a time: it halves the leg that was longest (great circle, both halves
+    equal) and leaves every other leg as it was."""
+    route = load_route(*route_pair, waypoints=waypoints)
+    for m in range(1, 6):
+        before, after = insert_midpoints(route, m - 1), insert_midpoints(route, m)
+        legs = _legs_m(before)
+        i = int(np.argmax(legs))
+        assert after[:i + 1] == before[:i + 1] and after[i + 2:] == before[i + 1:]
+        mid = after[i + 1]
+        assert mid.kind == "midpoint" and mid.alt_ft == (before[i].alt_ft + before[i + 1].alt_ft) / 2
+        halves = _legs_m(after[i:i + 3])
+        np.testing.assert_allclose(halves, legs[i] / 2, rtol=1e-9)
+    with pytest.raises(MeshError, match=r"midpoints must be an integer in \[0, "):
         insert_midpoints(route, -1)
 
 
@@ -116,8 +134,9 @@ def test_arrays_are_read_only(nyc_chicago):
 @pytest.mark.parametrize(
     "kwargs,match",
     [
-        ({"perturbations": -1}, "perturbations must be an integer >= 0"),
-        ({"perturbations": 2.0}, "perturbations must be an integer >= 0"),
+        ({"perturbations": -1}, r"perturbations must be an integer in \[0, inf\], got -1"),
+        ({"perturbations": 2.0}, r"perturbations must be an integer in \[0, inf\], got 2.0"),
+        ({"midpoints": None}, r"midpoints must be an integer in \[0, inf\], got None"),
         ({"lat_step_deg": float("nan")}, "lat_step_deg must be a finite number >= 0"),
         ({"alt_step_ft": -5}, "alt_step_ft must be a finite number >= 0"),
     ],
@@ -125,6 +144,25 @@ def test_arrays_are_read_only(nyc_chicago):
 def test_build_mesh_errors(kwargs, match):
     with pytest.raises(MeshError, match=match):
         build_mesh(load_route("KPHL", "KBOS", waypoints=4), **kwargs)
+
+
+@pytest.mark.parametrize("kwargs,match", [
+    ({"perturbations": 10**6}, r"1,000,001 nodes per layer has .* edges and needs about .* GiB; the limits are"),
+    ({"midpoints": 10**6}, r"1,000,004 layers .* the limits are 20,000 layers"),
+])
+def test_oversized_mesh_is_refused_before_allocating(kwargs, match):
+    """The size check comes before any array: tracemalloc sees under 1 MiB allocated."""
+    import tracemalloc
+
+    route = load_route("KPHL", "KBOS", waypoints=4)
+    tracemalloc.start()
+    try:
+        with pytest.raises(MeshError, match=match):
+            build_mesh(route, **kwargs)
+        peak = tracemalloc.get_traced_memory()[1]
+    finally:
+        tracemalloc.stop()
+    assert peak < 2**20
 
 
 def test_mesh_needs_an_intermediate_layer():

@@ -5,11 +5,11 @@ import zlib
 import numpy as np
 import pytest
 
+from qfp_app.scaling import fit, scaling_rows
 from qfp_graph import shortest_path
 from qfp_graph.minfinder import MinFinder
 from qfp_quantum import BACKENDS, QuantumError, QuantumMinFinder, minimum
 from qfp_quantum.minfind import durr_hoyer_budget
-from qfp_quantum.scaling import fit, scaling_rows
 
 
 def _random_list(rng):
@@ -21,7 +21,7 @@ def _random_list(rng):
 def test_emulator_success_rate_1000_lists():
     rng = np.random.default_rng(2024)
     ok = sum(bool(v[minimum(v, seed=s).index] == v.min()) for s, v in ((s, _random_list(rng)) for s in range(1000)))
-    assert ok >= 990
+    assert ok >= 998  # 1000 of 1000 measured; Dürr-Høyer's budget leaves a failure rate near 0
 
 
 def test_emulator_general_sampler_path_agrees():
@@ -54,15 +54,19 @@ def test_paper_method_success_rate_is_measured():
     often than Dürr-Høyer; its rate here is recorded, not assumed."""
     rng = np.random.default_rng(9)
     ok = sum(bool(v[minimum(v, method="paper", seed=s).index] == v.min()) for s, v in ((s, _random_list(rng)) for s in range(300)))
-    assert 0.7 * 300 <= ok < 300
+    assert 235 <= ok <= 283  # 259 of 300 measured (86 %); the band is 4 binomial standard deviations
 
 
-def test_costs_and_reproducibility():
+@pytest.mark.parametrize("shots", [1, 2])  # the inline emulator loop and the per-round sampler path
+def test_costs_and_reproducibility(shots):
     v = np.random.default_rng(0).normal(size=100)
-    a, b = minimum(v, seed=7), minimum(v, seed=7)
+    rounds: list = []
+    a, b = minimum(v, seed=7, shots=shots, record=rounds), minimum(v, seed=7, shots=shots)
     assert a == b
-    assert a.oracle_calls == a.grover_iterations >= durr_hoyer_budget(100)
-    assert a.oracle_calls <= durr_hoyer_budget(100) + 0  # the last round is cut to fit the budget
+    # Each recorded round is (N, k, marked set): its k iterations are its oracle calls.
+    assert a.oracle_calls == sum(k for _, k, _ in rounds) == durr_hoyer_budget(100)  # last round cut to fit
+    assert a.circuits == len(rounds) and a.shots == shots * a.circuits
+    assert a.rounds == len(a.history) - 1
     assert a.calls_to_best <= a.oracle_calls and a.history[-1] == a.index
     assert all(v[j] < v[i] for i, j in zip(a.history, a.history[1:]))  # strictly improving guesses
     small = minimum(v, seed=7, budget=5)
@@ -82,10 +86,13 @@ def test_singleton_and_errors():
 
 
 def test_scaling_grows_like_sqrt_n():
-    rows = scaling_rows((64, 256, 1024), runs=60, seed=1)
+    """From N = 256 to 4096 (300 runs each) the calls to the minimum grow by N^0.66 here (k = 0 rounds
+    cost nothing and help small lists most); a linear scan would give exponent 1. The band is about
+    5 standard errors of the measured ratio."""
+    rows = scaling_rows((256, 4096), runs=300, seed=1)
     f = fit(rows)
-    assert 0.35 <= f["exponent_large_n"] <= 0.8
-    assert f["max_calls_per_sqrt_n"] < 22.5  # far inside Dürr-Høyer's bound
+    assert 0.55 <= f["exponent"] <= 0.77
+    assert 1.0 <= f["max_calls_per_sqrt_n"] <= 2.5  # 2.0 measured; Dürr-Høyer's bound is 22.5
     assert all(r["success_rate"] == 1.0 for r in rows)
 
 
@@ -96,11 +103,14 @@ def test_quantum_min_finder_is_a_min_finder():
 def test_quantum_dijkstra_on_every_paper_route(paper_meshes):
     for name, mesh in paper_meshes.items():
         ref = shortest_path(mesh, "heap")
-        q = shortest_path(mesh, "minfinder", min_finder=QuantumMinFinder(seed=0))
+        finder = QuantumMinFinder(seed=0, record=True)
+        q = shortest_path(mesh, "minfinder", min_finder=finder)
         assert q.cost_kg == pytest.approx(ref.cost_kg, rel=1e-12), name
         assert q.exact and q.min_finder["non_minimum_extractions"] == 0
-        assert q.min_finder["calls"] == q.expansions
-        assert q.min_finder["oracle_calls"] > 0 and q.min_finder["circuits"] > 0
+        assert q.expansions == ref.expansions and q.min_finder["calls"] == q.expansions
+        # The solver's summed costs are the rounds the finder ran: k oracle calls each.
+        assert q.min_finder["oracle_calls"] == sum(k for _, k, _ in finder.rounds)
+        assert q.min_finder["circuits"] == len(finder.rounds)
 
 
 @pytest.mark.parametrize("backend", ["qiskit-aer", "qsim", "braket-sv"])

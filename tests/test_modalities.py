@@ -3,6 +3,7 @@
 import json
 import re
 
+import networkx as nx
 import numpy as np
 import pytest
 
@@ -93,8 +94,23 @@ def test_estimates_of_grover_rounds():
     c = grover_round(v, float(np.quantile(v, 0.25)), 2)
     low = lower(c, strategy="logical-and", basis="paper")
     for name in available_profiles():
+        prof = load_profile(name)
         e = estimate(c, name)
-        assert 0 < e.critical_path_s <= e.serial_s and e.gates == len(low.ops)
+        assert e.gates == len(low.ops)
+        assert e.serial_s == pytest.approx(sum(n * prof.time_s(g) for g, n in low.count_ops().items()), rel=1e-12)
+        # Independent critical path: the longest path through networkx's DAG of ops, each op after the last
+        # one on each of its qubits and classical bits, weighted by the op's duration.
+        g = nx.DiGraph()
+        last: dict = {}
+        for k, op in enumerate(low.ops):
+            g.add_node(k)
+            for w in list(op.qubits) + [("c", b) for b in (op.clbit, op.condition) if b is not None]:
+                if w in last:
+                    g.add_edge(last[w], k, weight=prof.time_s(low.ops[last[w]].name))
+                last[w] = k
+        sink = len(low.ops)
+        g.add_edges_from((k, sink, {"weight": prof.time_s(op.name)}) for k, op in enumerate(low.ops))
+        assert e.critical_path_s == pytest.approx(nx.dag_longest_path_length(g), rel=1e-12)
     sc, na, ion = (estimate(c, n).serial_s for n in ("superconducting", "neutral_atom", "trapped_ion"))
     assert sc < na < ion
 

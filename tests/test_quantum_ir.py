@@ -19,6 +19,7 @@ from qfp_quantum import (
     min_bits,
     quantize,
     simulate,
+    unitary,
 )
 from qfp_quantum.lower import and_clifford_t, ccx_clifford_t
 
@@ -34,17 +35,17 @@ def test_qubit_zero_is_least_significant():
     b = CircuitBuilder()
     b.add_register("q", 3)
     b.op("X", 0)
-    u = b.build().unitary()
+    u = unitary(b.build())
     assert np.argmax(np.abs(u[:, 0])) == 1  # |000> -> |001> = index 1
 
 
 def test_known_gate_matrices():
     # CX with control 0, target 1 maps index 1 (q0=1) to index 3.
-    u = Circuit(2, (make_op("CX", (0, 1)),)).unitary()
+    u = unitary(Circuit(2, (make_op("CX", (0, 1)),)))
     assert np.argmax(np.abs(u[:, 1])) == 3
-    s = Circuit(1, (make_op("S", 0), make_op("S", 0))).unitary()
+    s = unitary(Circuit(1, (make_op("S", 0), make_op("S", 0))))
     np.testing.assert_allclose(s, np.diag([1, -1]))
-    t = Circuit(1, (make_op("T", 0), make_op("TDG", 0))).unitary()
+    t = unitary(Circuit(1, (make_op("T", 0), make_op("TDG", 0))))
     np.testing.assert_allclose(t, np.eye(2))
 
 
@@ -97,8 +98,10 @@ def test_grover_amplitudes_match_theory(n_values, marked):
         c = grover_round(values, 0.5, k, measure=False)
         psi, _ = simulate(c)
         p = np.abs(psi.reshape(-1)[: 2**n]) ** 2
-        assert p[:marked].sum() == pytest.approx(np.sin((2 * k + 1) * theta) ** 2, abs=1e-9)
-        assert p[n_values:].sum() <= 1 - p[:marked].sum() + 1e-9
+        hit = np.sin((2 * k + 1) * theta) ** 2
+        # Each marked index holds hit / M; each unmarked one, padding included, (1 - hit) / (2^n - M).
+        np.testing.assert_allclose(p[:marked], hit / marked, atol=1e-12)
+        np.testing.assert_allclose(p[marked:], (1 - hit) / (2**n - marked), atol=1e-12)
 
 
 def test_padded_indices_are_never_marked():
@@ -130,9 +133,9 @@ def test_quantization_error_names_the_bits_needed():
 
 
 def test_ccx_and_logical_and_decompositions():
-    ref = Circuit(3, (make_op("CCX", (0, 1, 2)),)).unitary()
-    assert np.allclose(Circuit(3, tuple(ccx_clifford_t(0, 1, 2))).unitary(), ref)
-    u = Circuit(3, tuple(and_clifford_t(0, 1, 2))).unitary()
+    ref = unitary(Circuit(3, (make_op("CCX", (0, 1, 2)),)))
+    assert np.allclose(unitary(Circuit(3, tuple(ccx_clifford_t(0, 1, 2)))), ref)
+    u = unitary(Circuit(3, tuple(and_clifford_t(0, 1, 2))))
     assert np.allclose(u[:, :4], ref[:, :4])  # exact on the promised target-|0> subspace
     assert sum(op.name in ("T", "TDG") for op in and_clifford_t(0, 1, 2)) == 4
     assert sum(op.name in ("T", "TDG") for op in ccx_clifford_t(0, 1, 2)) == 7
@@ -155,10 +158,10 @@ def test_clean_ancilla_lowering_preserves_unitary(seed):
     c = _random_mc_circuit(rng, 5, 6)
     low = lower(c, strategy="clean-ancilla", basis="paper")
     extra = low.num_qubits - c.num_qubits
-    u = low.unitary()
+    u = unitary(low)
     dim = 2**c.num_qubits
     # Restricted to ancillas in |0> (top bits), the lowered circuit is the original one.
-    assert _equal_up_to_phase(u[:dim, :dim], c.unitary())
+    assert _equal_up_to_phase(u[:dim, :dim], unitary(c))
     max_k = max(len(op.controls) for op in c.ops)
     assert extra == max(0, max_k - 2)  # k - 2 clean ancillas for k controls
 
@@ -174,7 +177,7 @@ def test_logical_and_lowering_with_measurement_feed_forward(seed):
     assert meas, "the logical-and lowering measures"
     start = rng.normal(size=2**c.num_qubits) + 1j * rng.normal(size=2**c.num_qubits)
     start /= np.linalg.norm(start)
-    ideal = c.unitary() @ start
+    ideal = unitary(c) @ start
     big = np.zeros(2**low.num_qubits, dtype=complex)
     big[: start.size] = start
     for trial in range(4):
@@ -218,7 +221,7 @@ def test_paper_basis_only_has_paper_gates():
         (lambda: Circuit(2, (make_op("X", 5),)), GateError, r"uses qubit\(s\) \[5\]; allowed: 0..1"),
         (lambda: lower(Circuit(1), strategy="fast"), GateError, "unknown lowering strategy 'fast'"),
         (lambda: lower(Circuit(1), basis="ibm"), GateError, "unknown basis 'ibm'"),
-        (lambda: Circuit(13).unitary(), CapacityError, "at most 12 qubits"),
+        (lambda: unitary(Circuit(13)), CapacityError, "at most 12 qubits"),
         (lambda: simulate(Circuit(21)), CapacityError, "GiB"),
     ],
 )

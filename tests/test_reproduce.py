@@ -5,9 +5,11 @@ from pathlib import Path
 
 import numpy as np
 
+from qfp_app.reproduce import run_routes
 from qfp_quantum import QuantumMinFinder, grover_round, minimum
 from qfp_quantum.modalities import available_profiles
-from qfp_reports.reproduce import run_routes
+
+from .images import assert_drawn
 
 
 def test_reproduce_paper_quick(tmp_path):
@@ -16,7 +18,7 @@ def test_reproduce_paper_quick(tmp_path):
                           str(tmp_path)], capture_output=True, text=True, timeout=300, cwd=root)
     assert res.returncode == 0, res.stderr
     md = (tmp_path / "report.md").read_text()
-    assert (tmp_path / "route_times.png").read_bytes()[:4] == b"\x89PNG"
+    assert_drawn(tmp_path / "route_times.png", size=(495, 990), min_colors=50, min_ink=0.05)
     table1 = [line for line in md.splitlines() if re.search(r"\| [A-Z]{4}-[A-Z]{4} \|", line)]
     assert len(table1) == 9
     assert len([line for line in md.splitlines() if "formula's value for" in line]) == 4  # the marked rows

@@ -16,8 +16,8 @@ def test_paper_route_distance_and_counts(pr):
     route = load_route(pr.origin, pr.destination, waypoints=pr.waypoints)
     assert len(route.waypoints) == pr.waypoints
     assert route.waypoints[0].ident == pr.origin and route.waypoints[-1].ident == pr.destination
-    # Real airport coordinates reproduce the paper's distances to within 0.5 %.
-    assert route.distance_km == pytest.approx(pr.paper_distance_km, rel=5e-3)
+    # Real airport coordinates reproduce the paper's distances to within 0.1 % (7.4e-4 at most measured).
+    assert route.distance_km == pytest.approx(pr.paper_distance_km, rel=1e-3)
     # The snapped route stays close to the great circle: at most 3 % longer.
     assert route.distance_km <= route.path_length_km <= 1.03 * route.distance_km
 
@@ -52,11 +52,12 @@ def test_altitude_profile_short_route_never_reaches_cruise():
         (("KXYZ", "KBOS"), {}, "unknown ICAO airport code 'KXYZ'"),
         (("JFK", "KBOS"), {}, "4 letters"),
         (("KBOS", "kbos"), {}, "same airport"),
-        (("KPHL", "KBOS"), {"waypoints": 1}, "waypoints must be an integer >= 2"),
-        (("KPHL", "KBOS"), {"waypoints": 2.5}, "waypoints must be an integer >= 2"),
+        (("KPHL", "KBOS"), {"waypoints": 1}, r"waypoints \(the two airports included\) must be an integer in \[2, 10000\]"),
+        (("KPHL", "KBOS"), {"waypoints": 2.5}, r"must be an integer in \[2, 10000\], got 2.5"),
+        (("KPHL", "KBOS"), {"waypoints": 10**9}, r"must be an integer in \[2, 10000\], got 1000000000"),
         (("KPHL", "KBOS"), {"source": "web"}, "unknown route source 'web'"),
         (("KPHL", "KBOS"), {"source": "plan"}, "needs plan_file"),
-        (("KPHL", "KBOS"), {"cruise_alt_ft": 90_000}, "cruise_alt_ft"),
+        (("KPHL", "KBOS"), {"cruise_alt_ft": 90_000}, r"cruise_alt_ft must be in \[1000, 41000\] ft \(the A320's ceiling\)"),
     ],
 )
 def test_route_errors(args, kwargs, match):

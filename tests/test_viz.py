@@ -1,19 +1,19 @@
 """The 3-D mesh page: figure structure in Python, then the real page in headless Chromium."""
 
 import re
-import shutil
 from pathlib import Path
 
 import numpy as np
 import pytest
 
+from qfp_app.browser import chromium_path, dump_dom, screenshot
+from qfp_app.mesh_page import route_paths, write_mesh_html, write_mesh_page
 from qfp_graph import JetStreamWind, shortest_path, synthetic_mesh
-from qfp_graph.browser import chromium_path, dump_dom, screenshot
-from qfp_graph.mesh_page import route_paths, write_mesh_page
-from qfp_graph.viz import mesh_figure, write_mesh_html
+from qfp_graph.viz import mesh_figure
 from qfp_quantum import QuantumMinFinder
 
-OUT = Path(__file__).resolve().parents[1] / "out"
+from .images import assert_drawn, pixel_change
+
 TURN = """<script>
 window.addEventListener('load', function () {
   var gd = document.getElementById('qfp-mesh');
@@ -32,14 +32,6 @@ def _legend(dom: str) -> list[str]:
 def _turned_copy(page: Path, dest: Path) -> Path:
     dest.write_text(page.read_text().replace("</body>", TURN, 1))
     return dest
-
-
-def _nonblank(png: Path) -> tuple[int, float]:
-    import matplotlib.image as mpimg
-
-    img = mpimg.imread(png)[..., :3]
-    colors = np.unique((img.reshape(-1, 3) * 255).astype(np.uint8), axis=0).shape[0]
-    return colors, float(np.mean(np.any(img < 0.95, axis=-1)))
 
 
 def test_figure_traces(nyc_chicago):
@@ -80,15 +72,15 @@ def test_demo_route_page_in_browser(tmp_path, nyc_chicago):
                             "quantum Dijkstra", "wind (m/s)"]
     assert "gl-container" in dom  # the WebGL scene was created
     shot = screenshot(page, tmp_path / "mesh.png")
-    colors, ink = _nonblank(shot)
-    assert colors > 200 and ink > 0.05
-    OUT.mkdir(exist_ok=True)
-    shutil.copy(shot, OUT / "mesh_screenshot.png")  # kept for a person to look at
+    assert_drawn(shot, size=(800, 1280), min_colors=200, min_ink=0.05)
     turned = _turned_copy(page, tmp_path / "turned.html")
     dom2 = dump_dom(turned)
     assert 'data-turned="{&quot;x&quot;:-1.9' in dom2 or 'data-turned=\'{"x":-1.9' in dom2
     shot2 = screenshot(turned, tmp_path / "turned.png")
-    assert not np.array_equal(_nonblank(shot2), (colors, ink)) or shot2.read_bytes() != shot.read_bytes()
+    assert_drawn(shot2, size=(800, 1280), min_colors=200, min_ink=0.05)
+    # The camera turned: a large part of the picture moved (a re-render of the same view moves none).
+    assert pixel_change(shot, shot2) > 0.05
+    assert pixel_change(shot, screenshot(page, tmp_path / "again.png")) < 0.01
 
 
 def test_64x1000_page_opens_and_turns(tmp_path):

@@ -4,13 +4,22 @@ from __future__ import annotations
 
 import pytest
 
-from qfp_graph import build_mesh, load_route, paper_route, synthetic_mesh
+from qfp_graph import PAPER_ROUTES, synthetic_mesh
 
 
 @pytest.fixture(scope="session")
-def paris_beijing():
-    r = paper_route("Paris - Beijing")
-    return build_mesh(load_route(r.origin, r.destination, waypoints=r.waypoints), midpoints=r.midpoints, seed=0)
+def paper_meshes_by_slug():
+    """{slug: FlightMesh} of the nine paper routes (p = 5, the paper's midpoints, seed 0)."""
+    return {_slug(r.name): r.mesh(seed=0) for r in PAPER_ROUTES}
+
+
+def _slug(name: str) -> str:
+    return name.lower().replace(".", "").replace(" - ", "_").replace(" ", "_")
+
+
+@pytest.fixture(scope="session")
+def paris_beijing(paper_meshes_by_slug):
+    return paper_meshes_by_slug["paris_beijing"]
 
 
 @pytest.fixture(scope="session")

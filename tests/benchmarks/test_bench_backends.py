@@ -8,7 +8,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from qfp_graph import build_mesh, load_route, paper_route, synthetic_mesh
+from qfp_graph import build_mesh, paper_route, synthetic_mesh
 from qfp_quantum import BACKENDS, grover_round, run
 
 
@@ -33,6 +33,6 @@ def test_mesh_build(benchmark, which):
         mesh = benchmark.pedantic(synthetic_mesh, args=(1000, 64), rounds=1, iterations=1)
     else:
         r = paper_route("Paris - Beijing")
-        route = load_route(r.origin, r.destination, waypoints=r.waypoints)
+        route = r.route()
         mesh = benchmark.pedantic(build_mesh, args=(route,), kwargs={"midpoints": r.midpoints, "seed": 0}, rounds=5)
-    assert mesh.num_edges > 0
+    assert mesh.num_edges == {"64x1000": 64 * 64 * 997 + 128, "paris-beijing": 36 * (72 - 3) + 12}[which]

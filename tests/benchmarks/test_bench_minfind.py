@@ -9,7 +9,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from qfp_graph import PAPER_ROUTES, build_mesh, load_route, shortest_path
+from qfp_graph import PAPER_ROUTES, shortest_path
 from qfp_quantum import QuantumMinFinder, minimum
 
 VALUES = np.random.default_rng(0).normal(size=256)
@@ -27,8 +27,7 @@ def test_durr_hoyer_256(benchmark, backend):
 
 @pytest.fixture(scope="module")
 def route_meshes():
-    return [build_mesh(load_route(r.origin, r.destination, waypoints=r.waypoints), midpoints=r.midpoints, seed=0)
-            for r in PAPER_ROUTES]
+    return [r.mesh(seed=0) for r in PAPER_ROUTES]
 
 
 def test_nine_routes_heap(benchmark, route_meshes):

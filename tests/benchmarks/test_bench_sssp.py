@@ -1,4 +1,6 @@
-"""Shortest-path solvers against networkx, scipy.sparse.csgraph and rustworkx, in one run.
+"""Shortest-path solvers against networkx, scipy.sparse.csgraph and rustworkx, in one run, on the
+64 x 1000 mesh and on every one of the nine paper meshes; and one streaming numpy pass over the edge
+arrays (reading edge_src, edge_dst and weights once) as the floor a solver can approach.
 
 Run: .venv/bin/python -m pytest tests/benchmarks/test_bench_sssp.py --benchmark-only
 Ratios: .venv/bin/python scripts/bench_ratios.py (reads --benchmark-json output).
@@ -11,9 +13,12 @@ import pytest
 import rustworkx as rx
 from scipy.sparse.csgraph import dijkstra
 
-from qfp_graph import shortest_path
+from qfp_graph import PAPER_ROUTES, shortest_path
+
+from .conftest import _slug
 
 MESHES = ["paris_beijing", "mesh_64x1000"]
+PAPER = [_slug(r.name) for r in PAPER_ROUTES]
 _peer_cache: dict = {}
 
 
@@ -51,6 +56,35 @@ def test_scipy(benchmark, request, mesh_name):
     benchmark.extra_info.update(solver="scipy-dijkstra", V=mesh.num_nodes, E=mesh.num_edges)
     d = benchmark.pedantic(dijkstra, args=(csr,), kwargs={"indices": mesh.source}, **_rounds(mesh_name))
     assert d[mesh.target] == pytest.approx(shortest_path(mesh, "dag").cost_kg)
+
+
+@pytest.mark.parametrize("mesh_name", MESHES)
+def test_streaming_pass(benchmark, request, mesh_name):
+    mesh = request.getfixturevalue(mesh_name)
+    benchmark.group = f"sssp-{mesh_name}"
+    benchmark.extra_info.update(solver="numpy-streaming-pass", V=mesh.num_nodes, E=mesh.num_edges)
+
+    def stream():
+        return int(mesh.edge_src.sum()) + int(mesh.edge_dst.sum()), float(mesh.weights.sum())
+
+    benchmark.pedantic(stream, **_rounds(mesh_name))
+
+
+@pytest.mark.parametrize("route", PAPER)
+@pytest.mark.parametrize("solver", ["qfp-dag", "scipy-dijkstra"])
+def test_paper_meshes(benchmark, paper_meshes_by_slug, route, solver):
+    """qfp's fastest solver against scipy's Dijkstra on each paper mesh (group per route)."""
+    mesh = paper_meshes_by_slug[route]
+    benchmark.group = f"sssp-paper-{route}"
+    benchmark.extra_info.update(solver=solver, V=mesh.num_nodes, E=mesh.num_edges)
+    if solver == "qfp-dag":
+        res = benchmark.pedantic(shortest_path, args=(mesh, "dag"), rounds=200, iterations=5, warmup_rounds=5)
+        assert res.path[-1] == mesh.target
+    else:
+        csr = mesh.to_csr()
+        d = benchmark.pedantic(dijkstra, args=(csr,), kwargs={"indices": mesh.source}, rounds=200, iterations=5,
+                               warmup_rounds=5)
+        assert d[mesh.target] == pytest.approx(shortest_path(mesh, "dag").cost_kg)
 
 
 @pytest.mark.parametrize("mesh_name", MESHES)

@@ -10,21 +10,20 @@ machine) and PNG plots.
 
 from __future__ import annotations
 
-import csv
-import json
-import platform
 import time
-from importlib import metadata
 from pathlib import Path
 
 import numpy as np
 
-from .backends import BACKENDS, check_capacity, run
-from .counts import braket_counts, cirq_counts, gate_counts, qiskit_counts
-from .emit import emit
-from .errors import CapacityError
-from .library import grover_round
-from .modalities import available_profiles, estimate
+from qfp_quantum import BACKENDS, emit, grover_round, minimum, run
+from qfp_quantum.backends import check_capacity
+from qfp_quantum.errors import CapacityError
+from qfp_quantum.ft_estimate import PRESETS, fault_tolerant_estimate
+from qfp_quantum.modalities import available_profiles, estimate
+
+from .count_table import round_counts
+from .plots import pyplot
+from .records import provenance, write_csv, write_json
 
 SWEEP_MAX_SIM_QUBITS = 20  # larger state vectors are refused by the sweep (time, not memory)
 EMIT_TARGETS = ("cirq", "qiskit", "braket", "qasm3")
@@ -40,26 +39,6 @@ def _timed(fn, *args, repeat: int = 3, **kwargs):
     return out, best
 
 
-def versions() -> dict:
-    pkgs = ("qfp", "numpy", "cirq-core", "qsimcirq", "qiskit", "qiskit-aer", "amazon-braket-sdk",
-            "amazon-braket-default-simulator", "qdk")
-    out = {}
-    for p in pkgs:
-        try:
-            out[p] = metadata.version(p)
-        except metadata.PackageNotFoundError:
-            out[p] = None
-    out["python"] = platform.python_version()
-    return out
-
-
-def machine() -> dict:
-    import os
-
-    return {"platform": platform.platform(), "processor": platform.processor() or platform.machine(),
-            "cpus": os.cpu_count()}
-
-
 def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), *, shots: int = 1000,
           backends=BACKENDS, qiskit_levels=(0, 1, 2, 3), ft: bool = True, seed: int = 0, progress=None) -> list[dict]:
     rng = np.random.default_rng(seed)
@@ -73,18 +52,8 @@ def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), 
             for target in EMIT_TARGETS:
                 _, t_emit = _timed(emit, c, target)
                 rows.append({**base, "kind": "emit", "framework": target, "seconds": t_emit})
-            for strategy in ("logical-and", "clean-ancilla"):
-                g = gate_counts(c, basis="clifford+t", strategy=strategy)
-                rows.append({**base, "kind": "counts", "framework": f"qfp:{strategy}", "t_count": g.t_count,
-                             "cnot_count": g.cnot_count, "total_gates": g.total, "depth": g.depth})
-            for lvl in qiskit_levels:
-                g, t = _timed(qiskit_counts, c, optimization_level=lvl, seed=seed, repeat=1)
-                rows.append({**base, "kind": "counts", "framework": f"qiskit:O{lvl}", "t_count": g.t_count,
-                             "cnot_count": g.cnot_count, "total_gates": g.total, "depth": g.depth, "seconds": t})
-            for fn, name in ((cirq_counts, "cirq"), (braket_counts, "braket")):
-                g = fn(c)
-                rows.append({**base, "kind": "counts", "framework": name, "t_count": g.t_count,
-                             "cnot_count": g.cnot_count, "total_gates": g.total, "depth": g.depth})
+            rows += [{**base, **{k: v for k, v in r.items() if k != "qubits"}}
+                     for r in round_counts(c, levels=qiskit_levels, seed=seed, sdks=True)]
             for b in backends:
                 row = {**base, "kind": "simulate", "framework": b, "shots": shots}
                 try:
@@ -102,8 +71,6 @@ def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), 
                 rows.append({**base, "kind": "modality", "framework": prof, "serial_s": e.serial_s,
                              "critical_path_s": e.critical_path_s})
             if ft:
-                from .ft_estimate import PRESETS, fault_tolerant_estimate
-
                 for preset in PRESETS:
                     f = fault_tolerant_estimate(c, preset)
                     rows.append({**base, "kind": "fault-tolerant", "framework": f"qdk:{preset}",
@@ -142,21 +109,10 @@ def classical_min_times(sizes, seed: int = 0) -> list[dict]:
 
 
 def write(rows: list[dict], classical: list[dict], out: Path, *, dh_rounds: dict[int, float] | None = None) -> list[Path]:
-    """CSV + JSON (with versions and machine) + four PNG plots."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out.mkdir(parents=True, exist_ok=True)
-    keys = sorted({k for r in rows for k in r}, key=lambda k: (k not in ("N", "oracle", "kind", "framework"), k))
-    with open(out / "compare.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=keys)
-        w.writeheader()
-        w.writerows(rows)
-    (out / "compare.json").write_text(json.dumps({"versions": versions(), "machine": machine(), "rows": rows,
-                                                  "classical_min": classical}, indent=1, default=str))
-    files = [out / "compare.csv", out / "compare.json"]
+    """CSV + JSON (with versions, machine and date) + four PNG plots."""
+    plt = pyplot
+    files = [write_csv(rows, out / "compare.csv", first=("N", "oracle", "kind", "framework")),
+             write_json({**provenance(), "rows": rows, "classical_min": classical}, out / "compare.json")]
 
     def plot(name, kind, ykey, title, ylabel, logy=True, oracle=None):
         fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
@@ -207,8 +163,6 @@ def write(rows: list[dict], classical: list[dict], out: Path, *, dh_rounds: dict
 
 def durr_hoyer_rounds(sizes, runs: int = 50, seed: int = 0) -> dict[int, float]:
     """Mean circuits (rounds) of a Dürr-Høyer run per N, measured with the emulator."""
-    from .minfind import minimum
-
     rng = np.random.default_rng(seed)
     return {n: float(np.mean([minimum(rng.normal(size=n), seed=int(rng.integers(2**31))).circuits
                               for _ in range(runs)])) for n in sizes}

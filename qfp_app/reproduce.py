@@ -15,12 +15,16 @@ from __future__ import annotations
 import time
 from collections import Counter
 from dataclasses import dataclass
+from pathlib import Path
 
 import numpy as np
 
-from qfp_graph import CATEGORIES, PAPER_ROUTES, build_mesh, load_route, shortest_path
+from qfp_graph import CATEGORIES, PAPER_ROUTES, shortest_path
 from qfp_quantum import QuantumMinFinder, gate_counts, grover_round
 from qfp_quantum.modalities import available_profiles, estimate, load_profile
+
+from .plots import pyplot
+from .tables import paper_route_rows, routes_markdown
 
 TABLE3_GATES = ("X", "H", "CX", "MEAS_Z")
 #: The paper's Table III (milliseconds), per category and technology, for X, H, CNOT, Z meas.
@@ -65,7 +69,7 @@ def run_routes(routes=PAPER_ROUTES, *, seed: int = 0, progress=None) -> list[Rou
     cache: dict = {}
     out = []
     for r in routes:
-        mesh = build_mesh(load_route(r.origin, r.destination, waypoints=r.waypoints), midpoints=r.midpoints, seed=seed)
+        mesh = r.mesh(seed=seed)
         t0 = time.perf_counter()
         shortest_path(mesh, "heap")
         classical = time.perf_counter() - t0
@@ -118,10 +122,7 @@ def route_time_markdown(runs: list[RouteRun]) -> str:
 
 
 def route_time_png(runs: list[RouteRun], path) -> None:
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
+    plt = pyplot
 
     names = available_profiles()
     x = np.arange(len(runs))
@@ -142,10 +143,6 @@ def route_time_png(runs: list[RouteRun], path) -> None:
 
 def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None) -> dict:
     """Write ``out_dir/report.md`` and its figure; quick: one route per category."""
-    from pathlib import Path
-
-    from qfp_graph.report import paper_route_rows, routes_markdown
-
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     routes = [next(r for r in PAPER_ROUTES if r.category == c) for c in CATEGORIES] if quick else list(PAPER_ROUTES)

@@ -2,13 +2,15 @@
 
 from __future__ import annotations
 
-import csv
-import json
 from pathlib import Path
 
 import numpy as np
 
-from .minfind import durr_hoyer_budget, minimum
+from qfp_quantum import minimum
+from qfp_quantum.minfind import durr_hoyer_budget
+
+from .plots import pyplot
+from .records import write_csv, write_json
 
 
 def scaling_rows(sizes=(4, 16, 64, 256, 1024, 4096), runs: int = 200, seed: int = 0, progress=None) -> list[dict]:
@@ -44,18 +46,11 @@ def fit(rows: list[dict], large_n: int = 256) -> dict:
 
 
 def write(rows: list[dict], out: Path) -> list[Path]:
-    import matplotlib
+    plt = pyplot
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    out.mkdir(parents=True, exist_ok=True)
     f = fit(rows)
-    with open(out / "minfind_scaling.csv", "w", newline="") as fh:
-        w = csv.DictWriter(fh, fieldnames=list(rows[0]))
-        w.writeheader()
-        w.writerows(rows)
-    (out / "minfind_scaling.json").write_text(json.dumps({"rows": rows, "fit": f}, indent=1))
+    write_csv(rows, out / "minfind_scaling.csv")
+    write_json({"rows": rows, "fit": f}, out / "minfind_scaling.json")
     n = np.array([r["N"] for r in rows], dtype=float)
     fig, ax = plt.subplots(figsize=(6, 4), dpi=110)
     ax.loglog(n, [r["mean_calls_to_min"] for r in rows], "o-", label="measured (emulator)")

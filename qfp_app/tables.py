@@ -5,11 +5,8 @@ from __future__ import annotations
 import time
 from dataclasses import dataclass
 
-from .fuel import fuel_model, weigh
-from .mesh import FlightMesh, build_mesh
-from .paper import PAPER_ROUTES, PaperRoute
-from .routes import load_route
-from .sssp import METHODS, shortest_path
+from qfp_graph import PAPER_ROUTES, FlightMesh, PaperRoute, fuel_model, shortest_path, weigh
+from qfp_graph.sssp import METHODS
 
 
 @dataclass(frozen=True)
@@ -32,8 +29,8 @@ def paper_route_rows(seed: int = 0) -> list[RouteRow]:
     """Build all nine paper meshes (p = 5, the paper's midpoints) and tabulate them."""
     rows = []
     for r in PAPER_ROUTES:
-        route = load_route(r.origin, r.destination, waypoints=r.waypoints)
-        mesh = build_mesh(route, perturbations=5, midpoints=r.midpoints, seed=seed)
+        route = r.route()
+        mesh = r.mesh(seed=seed)
         fixes = sum(w.kind == "fix" for w in route.waypoints)
         rows.append(RouteRow(r, route.distance_km, mesh.num_nodes, mesh.num_edges, fixes))
     return rows

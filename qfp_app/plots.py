@@ -1,23 +1,23 @@
-"""Static PNG plots of a mesh (matplotlib, headless)."""
+"""Static PNG plots (matplotlib, headless): the one module that sets up matplotlib for the app layer."""
 
 from __future__ import annotations
 
 from pathlib import Path
 
-import numpy as np
+import matplotlib
 
-from .mesh import FlightMesh
+matplotlib.use("Agg")
+import matplotlib.pyplot as pyplot  # noqa: E402  (after selecting the headless backend)
+import numpy as np  # noqa: E402
+from matplotlib.collections import LineCollection  # noqa: E402
+
+from qfp_graph import FlightMesh  # noqa: E402
 
 
 def plot_mesh_png(mesh: FlightMesh, path: str | Path, *, paths: dict[str, np.ndarray] | None = None,
                   title: str | None = None) -> Path:
     """Lat/lon scatter of the nodes coloured by altitude (ft), edges faint, named paths drawn on top."""
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-    from matplotlib.collections import LineCollection
-
+    plt = pyplot
     p = mesh.positions
     fig, ax = plt.subplots(figsize=(9, 5.5), dpi=110)
     if mesh.num_edges <= 200_000:

@@ -25,6 +25,14 @@ def chromium_path() -> str:
     raise FileNotFoundError("no Chromium found: install Debian's 'chromium' package (apt-get install chromium)")
 
 
+def has_chromium() -> bool:
+    try:
+        chromium_path()
+    except FileNotFoundError:
+        return False
+    return True
+
+
 def _run(args: list[str], timeout_s: float) -> subprocess.CompletedProcess:
     with tempfile.TemporaryDirectory() as profile:
         cmd = [chromium_path(), *FLAGS, f"--user-data-dir={profile}", *args]

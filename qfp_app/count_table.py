@@ -1,0 +1,74 @@
+"""Gate counts of one Grover round per framework, and the T / CNOT comparison table: qfp's lowering
+against Qiskit's transpile, N = 4 ... 256 (``scripts/compare_counts.py``)."""
+
+from __future__ import annotations
+
+import time
+from pathlib import Path
+
+import numpy as np
+
+from qfp_quantum import (
+    Circuit,
+    braket_counts,
+    cirq_counts,
+    gate_counts,
+    grover_round,
+    qiskit_counts,
+)
+
+from .records import write_csv, write_json
+
+QFP_STRATEGIES = ("logical-and", "clean-ancilla")
+
+
+def _row(framework: str, g, seconds: float | None = None) -> dict:
+    row = {"kind": "counts", "framework": framework, "qubits": g.qubits, "t_count": g.t_count,
+           "cnot_count": g.cnot_count, "total_gates": g.total, "depth": g.depth}
+    return row if seconds is None else {**row, "seconds": seconds}
+
+
+def round_counts(c: Circuit, *, levels=(0, 1, 2, 3), seed: int = 0, sdks: bool = False) -> list[dict]:
+    """Rows of gate counts of ``c``: qfp's two Clifford+T lowerings, Qiskit's transpile at each level
+    (with its wall time, s) and, with ``sdks``, Cirq's CZ decomposition and Braket as emitted."""
+    rows = [_row(f"qfp:{s}", gate_counts(c, basis="clifford+t", strategy=s)) for s in QFP_STRATEGIES]
+    for lvl in levels:
+        t0 = time.perf_counter()
+        g = qiskit_counts(c, optimization_level=lvl, seed=seed)
+        rows.append(_row(f"qiskit:O{lvl}", g, time.perf_counter() - t0))
+    if sdks:
+        rows += [_row("cirq", cirq_counts(c)), _row("braket", braket_counts(c))]
+    return rows
+
+
+def count_rows(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), levels=(0, 1, 2, 3),
+               seed: int = 0, progress=None) -> list[dict]:
+    """One Grover round (1 iteration, a quarter of the indices marked) per N and oracle style."""
+    rng = np.random.default_rng(seed)
+    rows = []
+    for n in sizes:
+        for oracle in oracles:
+            v = rng.permutation(n).astype(float)  # distinct values: b = min bits
+            c = grover_round(v, float(n // 4), 1, oracle=oracle)
+            rows += [{"N": n, "oracle": oracle, "marked": n // 4, **r} for r in round_counts(c, levels=levels, seed=seed)]
+            if progress:
+                progress()
+    return rows
+
+
+def write_rows(rows: list[dict], out: Path, stem: str = "t_counts") -> tuple[Path, Path]:
+    return write_csv(rows, out / f"{stem}.csv"), write_json(rows, out / f"{stem}.json")
+
+
+def markdown(rows: list[dict]) -> str:
+    """N, oracle, qfp T / CX (logical-and), Qiskit O3 T / CX, T ratio."""
+    lines = ["| N | oracle | qfp T | qfp CX | Qiskit O3 T | Qiskit O3 CX | Qiskit T / qfp T |", "|---|---|---|---|---|---|---|"]
+    pick = {(r["N"], r["oracle"], r["framework"]): r for r in rows}
+    for n in sorted({r["N"] for r in rows}):
+        for o in ("marked", "comparator"):
+            a, b = pick.get((n, o, "qfp:logical-and")), pick.get((n, o, "qiskit:O3"))
+            if a and b:
+                ratio = b["t_count"] / a["t_count"] if a["t_count"] else float("inf")
+                lines.append(f"| {n} | {o} | {a['t_count']} | {a['cnot_count']} | {b['t_count']} | {b['cnot_count']} | "
+                             f"{ratio:.1f} |")
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,36 @@
+"""The README's deterministic tables, generated from the code: ``scripts/update_readme.py`` writes them
+between ``<!-- generated:NAME -->`` and ``<!-- end:NAME -->`` markers, and a test checks the README's
+copy against what the code computes now."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Callable
+
+from qfp_graph import PAPER_ROUTES
+
+from .count_table import count_rows, markdown
+from .reproduce import run_routes, table3_markdown
+from .tables import paper_route_rows, routes_markdown
+
+_BLOCK = re.compile(r"(<!-- generated:(?P<name>[\w-]+) [^>]*-->\n)(?P<body>.*?)(<!-- end:(?P=name) -->)", re.S)
+
+#: section name -> the function that makes its Markdown (slow ones: Qiskit O3 at N = 256, nine routes)
+SECTIONS: dict[str, Callable[[], str]] = {
+    "paper-routes": lambda: routes_markdown(paper_route_rows(seed=0)),
+    "t-cnot": lambda: markdown(count_rows(levels=(3,))),
+    "table3": lambda: table3_markdown(run_routes(PAPER_ROUTES, seed=0)),
+}
+
+
+def sections(text: str) -> dict[str, str]:
+    """{name: body} of every generated block in ``text``."""
+    return {m["name"]: m["body"] for m in _BLOCK.finditer(text)}
+
+
+def replace(text: str, new: dict[str, str]) -> str:
+    """``text`` with each named block's body replaced; an unknown name is an error."""
+    missing = set(new) - set(sections(text))
+    if missing:
+        raise KeyError(f"README has no generated block(s) {sorted(missing)}")
+    return _BLOCK.sub(lambda m: m.group(1) + new.get(m["name"], m["body"]) + m.group(4), text)

@@ -32,6 +32,7 @@ import numpy as np
 from gymnasium import spaces
 
 from qfp_graph.kernel import path_from_pred, relax
+from qfp_graph.limits import check_int
 from qfp_graph.sssp import path_cost_kg
 from qfp_graph.units import A320_CEILING_FT
 
@@ -93,15 +94,14 @@ class DijkstraExpansionEnv(gym.Env):
         need = int(self.generator.max_nodes)
         if capacity is None:
             capacity = need
-        if isinstance(capacity, bool) or not isinstance(capacity, int | np.integer) or capacity < need:
-            raise EnvConfigError(f"capacity must be an integer >= the largest mesh's {need} nodes, got {capacity!r}")
-        check_capacity(int(capacity))
+        capacity = check_int(f"capacity (the largest mesh has {need} nodes)", capacity, need, error=EnvConfigError)
+        check_capacity(capacity)
         if invalid_action not in INVALID_POLICIES:
             raise EnvConfigError(f"invalid_action must be one of {INVALID_POLICIES}, got {invalid_action!r}")
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise EnvConfigError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        if max_steps is not None and (not isinstance(max_steps, int | np.integer) or max_steps < 1):
-            raise EnvConfigError(f"max_steps must be an integer >= 1, got {max_steps!r}")
+        if max_steps is not None:
+            max_steps = check_int("max_steps", max_steps, 1, error=EnvConfigError)
         if not np.isfinite(invalid_penalty):
             raise EnvConfigError(f"invalid_penalty must be finite, got {invalid_penalty}")
         if reward is None:

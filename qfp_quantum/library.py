@@ -20,7 +20,7 @@ import numpy as np
 
 from .errors import OracleError
 from .ir import Circuit, CircuitBuilder, Op, inverse_ops, make_op
-from .limits import check_circuit_values
+from .limits import check_circuit_values, is_int
 from .quantize import Quantized, check_threshold, check_values, quantize
 
 ORACLES = ("marked", "comparator")
@@ -226,7 +226,7 @@ class GroverTemplate:
     def __init__(self, values, iterations: int, *, oracle: str = "marked", measure: bool = True,
                  bits: int | None = None) -> None:
         _check_oracle(oracle)
-        if isinstance(iterations, bool) or not isinstance(iterations, int | np.integer) or iterations < 0:
+        if not is_int(iterations, 0):
             raise OracleError(f"iterations must be an integer >= 0, got {iterations!r}")
         self.values = check_values(values)
         check_circuit_values(self.values.size, oracle)

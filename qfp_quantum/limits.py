@@ -20,9 +20,14 @@ MAX_EMULATED_VALUES = 2**24
 BYTES_PER_EMULATED_VALUE = 40
 
 
+def is_int(value, low: int) -> bool:
+    """True for an integer (not a bool) >= low: the one integer check of qfp_quantum's validators."""
+    return not isinstance(value, bool) and isinstance(value, int | np.integer) and value >= low
+
+
 def check_shots(shots) -> int:
     """``shots`` as an int in [1, MAX_SHOTS], or a QuantumError naming the limit and the memory."""
-    if isinstance(shots, bool) or not isinstance(shots, int | np.integer) or shots < 1:
+    if not is_int(shots, 1):
         raise QuantumError(f"shots must be an integer >= 1, got {shots!r}")
     if shots > MAX_SHOTS:
         raise CapacityError(f"shots={shots:,} would hold about {shots * BYTES_PER_SHOT / 2**30:.1f} GiB of outcomes; "

@@ -15,6 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import OracleError
+from .limits import is_int
 
 MAX_BITS = 24
 
@@ -82,7 +83,7 @@ def quantize(values, bits: int | None = None) -> Quantized:
     """Quantize with ``bits`` (None: :func:`min_bits`). Raises if order would be lost."""
     v = check_values(values)
     b = min_bits(v) if bits is None else bits
-    if isinstance(b, bool) or not isinstance(b, int | np.integer) or not 1 <= b <= MAX_BITS:
+    if not is_int(b, 1) or b > MAX_BITS:
         raise OracleError(f"bits must be an integer in [1, {MAX_BITS}], got {bits!r}")
     codes, vmin, scale = _codes(v, int(b))
     if not _order_kept(v, codes):

@@ -173,7 +173,7 @@ def test_render_modes():
         ({"route": "KXYZ-KBOS"}, "unknown ICAO airport code 'KXYZ'"),
         ({"perturbations": -1}, r"perturbations must be an integer in \[0, inf\], got -1"),
         ({"perturbations": 10**5}, r"nodes per layer has .* edges and needs about .* GiB"),
-        ({"capacity": 10}, "capacity must be an integer >= the largest mesh's 128 nodes"),
+        ({"capacity": 10}, r"capacity \(the largest mesh has 128 nodes\) must be an integer in \[128, inf\], got 10"),
         ({"capacity": 10**9}, r"capacity 1,000,000,000 nodes would need about .* MiB per environment; the limit"),
         ({"reward": 3}, "reward must be callable"),
         ({"reward": ExpansionRegretReward(), "step_reward": -2.0}, "either reward= or step_reward"),
@@ -181,7 +181,7 @@ def test_render_modes():
         ({"invalid_action": "ignore"}, "invalid_action must be one of"),
         ({"render_mode": "svg"}, "render_mode must be one of"),
         ({"wind": "storm"}, "wind kind must be"),
-        ({"max_steps": 0}, "max_steps must be an integer >= 1"),
+        ({"max_steps": 0}, r"max_steps must be an integer in \[1, inf\], got 0"),
     ],
 )
 def test_bad_kwargs_raise_at_make(kwargs, match):

@@ -32,7 +32,10 @@ def _peers(name, mesh):
 
 
 def _rounds(name):
-    return {"rounds": 3, "iterations": 1} if name == "mesh_64x1000" else {"rounds": 20, "iterations": 1}
+    # One warm-up round: the first call of a compiled kernel loads it from numba's on-disk cache.
+    if name == "mesh_64x1000":
+        return {"rounds": 3, "iterations": 1, "warmup_rounds": 1}
+    return {"rounds": 20, "iterations": 1, "warmup_rounds": 1}
 
 
 @pytest.mark.parametrize("mesh_name", MESHES)
@@ -42,32 +45,36 @@ def test_qfp(benchmark, request, mesh_name, method):
     benchmark.group = f"sssp-{mesh_name}"
     benchmark.extra_info.update(solver=f"qfp-{method}", V=mesh.num_nodes, E=mesh.num_edges)
     if method in ("array", "minfinder") and mesh_name == "mesh_64x1000":
-        res = benchmark.pedantic(shortest_path, args=(mesh, method), rounds=1, iterations=1)
+        res = benchmark.pedantic(shortest_path, args=(mesh, method), rounds=1, iterations=1, warmup_rounds=1)
     else:
         res = benchmark.pedantic(shortest_path, args=(mesh, method), **_rounds(mesh_name))
     assert res.path[-1] == mesh.target
 
 
-@pytest.mark.parametrize("mesh_name", MESHES)
-def test_scipy(benchmark, request, mesh_name):
-    mesh = request.getfixturevalue(mesh_name)
-    csr = _peers(mesh_name, mesh)["csr"]
-    benchmark.group = f"sssp-{mesh_name}"
-    benchmark.extra_info.update(solver="scipy-dijkstra", V=mesh.num_nodes, E=mesh.num_edges)
-    d = benchmark.pedantic(dijkstra, args=(csr,), kwargs={"indices": mesh.source}, **_rounds(mesh_name))
-    assert d[mesh.target] == pytest.approx(shortest_path(mesh, "dag").cost_kg)
+def _peer_call(peer: str, mesh, graphs):
+    """(callable, rounds, the target's distance from its result or None) for one peer solver."""
+    slow = mesh.num_edges > 1_000_000
+    if peer == "scipy-dijkstra":
+        return (lambda: dijkstra(graphs["csr"], indices=mesh.source)), None, lambda d: d[mesh.target]
+    if peer == "networkx-dijkstra":
+        return (lambda: nx.dijkstra_path_length(graphs["networkx"], mesh.source, mesh.target)), 1, lambda d: d
+    if peer == "rustworkx-dijkstra":
+        return (lambda: rx.digraph_dijkstra_shortest_path_lengths(graphs["rustworkx"], mesh.source, edge_cost_fn=float,
+                                                                  goal=mesh.target)), 1 if slow else 5, lambda d: d[mesh.target]
+    # one streaming numpy pass over the edge arrays: the floor a solver can approach
+    return (lambda: (int(mesh.edge_src.sum()) + int(mesh.edge_dst.sum()), float(mesh.weights.sum()))), None, None
 
 
 @pytest.mark.parametrize("mesh_name", MESHES)
-def test_streaming_pass(benchmark, request, mesh_name):
+@pytest.mark.parametrize("peer", ["scipy-dijkstra", "networkx-dijkstra", "rustworkx-dijkstra", "numpy-streaming-pass"])
+def test_peer(benchmark, request, mesh_name, peer):
     mesh = request.getfixturevalue(mesh_name)
+    fn, rounds, target = _peer_call(peer, mesh, _peers(mesh_name, mesh))
     benchmark.group = f"sssp-{mesh_name}"
-    benchmark.extra_info.update(solver="numpy-streaming-pass", V=mesh.num_nodes, E=mesh.num_edges)
-
-    def stream():
-        return int(mesh.edge_src.sum()) + int(mesh.edge_dst.sum()), float(mesh.weights.sum())
-
-    benchmark.pedantic(stream, **_rounds(mesh_name))
+    benchmark.extra_info.update(solver=peer, V=mesh.num_nodes, E=mesh.num_edges)
+    out = benchmark.pedantic(fn, **(_rounds(mesh_name) if rounds is None else {"rounds": rounds, "iterations": 1}))
+    if target is not None:
+        assert target(out) == pytest.approx(shortest_path(mesh, "dag").cost_kg)
 
 
 @pytest.mark.parametrize("route", PAPER)
@@ -85,27 +92,3 @@ def test_paper_meshes(benchmark, paper_meshes_by_slug, route, solver):
         d = benchmark.pedantic(dijkstra, args=(csr,), kwargs={"indices": mesh.source}, rounds=200, iterations=5,
                                warmup_rounds=5)
         assert d[mesh.target] == pytest.approx(shortest_path(mesh, "dag").cost_kg)
-
-
-@pytest.mark.parametrize("mesh_name", MESHES)
-def test_networkx(benchmark, request, mesh_name):
-    mesh = request.getfixturevalue(mesh_name)
-    g = _peers(mesh_name, mesh)["networkx"]
-    benchmark.group = f"sssp-{mesh_name}"
-    benchmark.extra_info.update(solver="networkx-dijkstra", V=mesh.num_nodes, E=mesh.num_edges)
-    cost = benchmark.pedantic(nx.dijkstra_path_length, args=(g, mesh.source, mesh.target), rounds=1, iterations=1)
-    assert cost == pytest.approx(shortest_path(mesh, "dag").cost_kg)
-
-
-@pytest.mark.parametrize("mesh_name", MESHES)
-def test_rustworkx(benchmark, request, mesh_name):
-    mesh = request.getfixturevalue(mesh_name)
-    g = _peers(mesh_name, mesh)["rustworkx"]
-    benchmark.group = f"sssp-{mesh_name}"
-    benchmark.extra_info.update(solver="rustworkx-dijkstra", V=mesh.num_nodes, E=mesh.num_edges)
-
-    def run():
-        return rx.digraph_dijkstra_shortest_path_lengths(g, mesh.source, edge_cost_fn=float, goal=mesh.target)
-
-    out = benchmark.pedantic(run, rounds=1 if mesh_name == "mesh_64x1000" else 5, iterations=1)
-    assert out[mesh.target] == pytest.approx(shortest_path(mesh, "dag").cost_kg)

@@ -64,6 +64,34 @@ def test_dag_distances_equal_scipy(mesh):
 
 @given(layered_meshes())
 @settings(max_examples=150, deadline=None)
+def test_kernel_breaks_ties_by_lowest_node_id(mesh):
+    """Integer weights make ties common. The DAG pass (complete meshes: the layer-block kernel; others:
+    the node kernel) keeps, for every reached node, the lowest-id predecessor that attains its distance,
+    computed here from the edge arrays alone; heap and array Dijkstra settle nodes in the same order and
+    so keep the same predecessors as each other, and the lowest-id rule on the target's path."""
+    from qfp_graph import kernel
+
+    d = dag_distances(mesh)
+    src, dst, w = mesh.edge_src, mesh.edge_dst, mesh.weights
+    tight = np.isfinite(d[src]) & (d[src] + w == d[dst])
+    expect = np.full(mesh.num_nodes, -1)
+    for u, v in sorted(zip(src[tight].tolist(), dst[tight].tolist()), reverse=True):
+        expect[v] = u  # the lowest u is written last
+    state = kernel.new_state(mesh.num_nodes, mesh.source)
+    kernel.dag_pass(mesh.indptr, mesh.edge_dst, mesh.weights, *state)
+    np.testing.assert_array_equal(state[1], expect)
+    if mesh.complete:
+        state = kernel.new_state(mesh.num_nodes, mesh.source)
+        kernel.dag_pass_complete(mesh.indptr, mesh.weights, state[0], state[1], mesh.layer_ptr)
+        np.testing.assert_array_equal(state[1], expect)
+    if np.isfinite(d[mesh.target]):
+        heap, array = shortest_path(mesh, "heap"), shortest_path(mesh, "array")
+        assert np.array_equal(heap.path, array.path)
+        assert np.array_equal(shortest_path(mesh, "dag").path, kernel.path_from_pred(expect, 0, mesh.target))
+
+
+@given(layered_meshes())
+@settings(max_examples=150, deadline=None)
 def test_forward_pass_and_expansion_count_match_the_solvers(mesh):
     """dag_distances against scipy on any layered mesh (inf where unreachable); the expansion count
     computed from them against Dijkstra actually run (integer weights: ties and zeros are common)."""

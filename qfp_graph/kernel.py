@@ -5,8 +5,10 @@ Arrays are a CSR graph (``indptr`` (V+1,), ``dst`` (E,), ``w`` (E,) kg) and per-
 topological order (layer by layer), so one pass of :func:`relax` over the nodes in id order is the
 DAG solver. :func:`relax` is the core; the heap, array and DAG loops below and the environment's
 step are its public variants, as networkx's ``_dijkstra_multisource`` serves its Dijkstra functions
-(a complete mesh's DAG pass is the same relaxation done a layer block at a time, vectorized). Ties break by node id
-everywhere: a strict ``<`` keeps the first (lowest-id) predecessor that attains a distance.
+(a complete mesh's DAG pass is the same relaxation done a layer block at a time, vectorized).
+Ties break by node id everywhere: a strict ``<`` keeps the first predecessor that attains a
+distance (in the DAG passes the lowest id; in Dijkstra the first settled, nodes settling in
+(distance, id) order).
 """
 
 from __future__ import annotations
@@ -108,11 +110,7 @@ def dijkstra_array(indptr, dst, w, dist, pred, frontier, settled, improved, targ
 def dijkstra_heap(indptr, dst, w, dist, pred, frontier, settled, improved, target):
     """Dijkstra with a binary heap of (distance, node), stale entries skipped. Returns the number
     of nodes settled."""
-    heap = [(dist[0] * 0.0, np.int64(0))]  # typed list; replaced by the source below
-    heap.pop()
-    for v in range(dist.size):
-        if frontier[v]:
-            heap.append((dist[v], np.int64(v)))
+    heap = [(dist[v], np.int64(v)) for v in np.nonzero(frontier)[0]]
     heapq.heapify(heap)
     expansions = 0
     while heap:

@@ -224,7 +224,7 @@ def complete_edges(layer_ptr: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 
 def insert_midpoints(route: Route, midpoints: int) -> list[Waypoint]:
     """Split the longest leg at its great-circle midpoint, ``midpoints`` times (ties: first leg)."""
-    midpoints = check_int("midpoints", midpoints, 0, MAX_LAYERS - len(route.waypoints), MeshError)
+    midpoints = check_int("midpoints", midpoints, 0, max(MAX_LAYERS - len(route.waypoints), 0), MeshError)
     wps = list(route.waypoints)
     count = 0
     for _ in range(int(midpoints)):

@@ -3,7 +3,8 @@
 
 Methods: ``"array"`` (Dijkstra, unsorted-array queue: the paper's O(V^2) baseline),
 ``"heap"`` (Dijkstra, binary heap), ``"dag"`` (every node relaxed once in topological order, one
-compiled streaming pass over the edges: the paper's "parallel weight update"), ``"minfinder"`` (Dijkstra whose extract-min is any
+compiled pass over the edges, a layer block at a time on complete meshes: the paper's "parallel
+weight update"), ``"minfinder"`` (Dijkstra whose extract-min is any
 :class:`~qfp_graph.minfinder.MinFinder`, e.g. quantum minimum finding).
 """
 

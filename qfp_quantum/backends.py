@@ -27,9 +27,12 @@ from .extras import require
 from .gates import GATES
 from .ir import Circuit
 from .limits import check_shots
+from .noise import NoiseModel, exact_distribution
 
 BACKENDS = ("emulator", "cirq", "cirq-dm", "qsim", "qiskit-aer", "qiskit-aer-dm", "braket-sv", "braket-dm")
 DENSITY_MATRIX = {"cirq-dm", "qiskit-aer-dm", "braket-dm"}
+#: backends that take a noise model -> the SDK whose noise machinery runs it
+NOISY_BACKENDS = {"cirq-dm": "cirq", "qiskit-aer-dm": "qiskit", "braket-dm": "braket"}
 #: backend -> the module it runs on (each from the ``quantum`` extra)
 NEEDS = {"cirq": "cirq", "cirq-dm": "cirq", "qsim": "qsimcirq", "qiskit-aer": "qiskit_aer", "qiskit-aer-dm": "qiskit_aer",
          "braket-sv": "braket.devices", "braket-dm": "braket.devices"}
@@ -57,14 +60,25 @@ def check_capacity(num_qubits: int, backend: str) -> None:
                             f"of this machine's {_memory_bytes() / 2**30:.1f} GiB")
 
 
-def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed: int | None = None) -> dict[int, int]:
-    """Counts per measured outcome (int), summing to ``shots``."""
+def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed: int | None = None,
+        noise: NoiseModel | None = None) -> dict[int, int]:
+    """Counts per measured outcome (int), summing to ``shots``. ``noise``: a
+    :class:`~qfp_quantum.noise.NoiseModel` for the density-matrix backends (NOISY_BACKENDS); the
+    circuit must already be in the model's gates and on its coupling map (``qfp_quantum.noise.route``).
+    The shots are drawn, seeded, from that SDK's exact noisy distribution, readout error included."""
     if backend not in BACKENDS:
         raise QuantumError(f"unknown backend {backend!r}; allowed: {BACKENDS}")
     shots = check_shots(shots)
     if not circuit.measured_clbits:
         raise QuantumError("circuit measures nothing; build it with measure=True")
     check_capacity(circuit.num_qubits, backend)
+    if noise is not None:
+        if backend not in NOISY_BACKENDS:
+            raise QuantumError(f"backend {backend!r} cannot take noise; noisy backends: {sorted(NOISY_BACKENDS)}")
+        require(NEEDS[backend], f"backend {backend!r}")
+        probs = exact_distribution(circuit, noise, NOISY_BACKENDS[backend])
+        draws = np.random.default_rng(seed).multinomial(shots, probs / probs.sum())
+        return {int(i): int(draws[i]) for i in np.flatnonzero(draws)}
     if backend == "emulator":
         m = circuit.meta
         if "marked_indices" not in m:
@@ -154,13 +168,15 @@ def _braket(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
                    circuit.num_clbits, circuit.name)
     bc = emit(body, "braket")
     qubits = [op.targets[0] for op in meas]
-    bc.probability(target=qubits)
+    order = sorted(qubits)  # Braket permutes a Probability over unsorted targets wrongly: ask in order
+    bc.probability(target=order)
     dev = _braket_device("braket_dm" if backend == "braket-dm" else "braket_sv")
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", UserWarning)  # "noise-free circuit on the density matrix simulator"
-        probs = np.asarray(dev.run(bc, shots=0).result().values[0], dtype=float)
-    # Probability is indexed big-endian over ``qubits``: the first listed qubit is the top bit.
+        raw = np.asarray(dev.run(bc, shots=0).result().values[0], dtype=float)
+    # Probability is indexed big-endian over ``order``; reorder to the measurement order.
     k = len(qubits)
+    probs = np.transpose(raw.reshape((2,) * k), [order.index(q) for q in qubits]).reshape(-1)
     probs = np.clip(probs, 0.0, None)
     draws = np.random.default_rng(seed).multinomial(shots, probs / probs.sum())
     out = {}

@@ -102,6 +102,7 @@ X = [[0, 1], [1, 0]]
 Y = [[0, -1j], [1j, 0]]
 Z = [[1, 0], [0, -1]]
 T_PHASE = np.exp(1j * np.pi / 4)
+SX = np.array([[1 + 1j, 1 - 1j], [1 - 1j, 1 + 1j]]) / 2
 
 
 def _rz(params) -> np.ndarray:
@@ -126,6 +127,11 @@ _DEFS = [
             qiskit="TdgGate", braket="Ti", qasm3="tdg", qasm3_braket="ti"),
     GateDef("RZ", 1, _rz, params=1, t_cost=None, cirq="rz", qiskit="RZGate", braket="Rz", qasm3="rz",
             qasm3_braket="rz"),
+    # IBM's native sqrt(X) and its adjoint (stdgates.inc has sx but no sxdg).
+    GateDef("SX", 1, _const(SX), inverse="SXDG", t_cost=None, cirq="X**0.5", qiskit="SXGate", braket="V",
+            qasm3="sx", qasm3_braket="v"),
+    GateDef("SXDG", 1, _const(np.conj(SX).T), inverse="SX", t_cost=None, cirq="X**-0.5", qiskit="SXdgGate",
+            braket="Vi", qasm3=None, qasm3_braket="vi"),
     GateDef("CX", 2, _const(_controlled_matrix(1, np.array(X))), controlled=(1, "X"), cirq="CNOT",
             qiskit="CXGate", braket="CNot", qasm3="cx", qasm3_braket="cnot"),
     GateDef("CZ", 2, _const(_controlled_matrix(1, np.array(Z))), controlled=(1, "Z"), cirq="CZ", qiskit="CZGate",

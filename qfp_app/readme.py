@@ -9,6 +9,7 @@ from collections.abc import Callable
 
 from qfp_graph import PAPER_ROUTES
 
+from . import quito
 from .count_table import count_rows, markdown
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
@@ -20,7 +21,12 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "paper-routes": lambda: routes_markdown(paper_route_rows(seed=0)),
     "t-cnot": lambda: markdown(count_rows(levels=(3,))),
     "table3": lambda: table3_markdown(run_routes(PAPER_ROUTES, seed=0)),
+    "quito": lambda: _quito(quito.run_quito((1, 2, 3), shots=4000, seed=0, bootstrap=100)),
 }
+
+
+def _quito(rows: list[dict]) -> str:
+    return quito.quito_markdown(rows) + "\n" + "".join(f"- {line}\n" for line in quito.findings(rows))
 
 
 def sections(text: str) -> dict[str, str]:

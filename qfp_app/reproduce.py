@@ -23,6 +23,7 @@ from qfp_graph import CATEGORIES, PAPER_ROUTES, shortest_path
 from qfp_quantum import QuantumMinFinder, gate_counts, grover_round
 from qfp_quantum.modalities import available_profiles, estimate, load_profile
 
+from . import quito
 from .plots import pyplot
 from .tables import paper_route_rows, routes_markdown
 
@@ -141,12 +142,33 @@ def route_time_png(runs: list[RouteRun], path) -> None:
     plt.close(fig)
 
 
+def quito_section(rows: list[dict], png_name: str) -> list[str]:
+    """The report's Figure 6 section: the table, what the numbers say, the figure."""
+    shots = max(r["shots"] for r in rows)
+    return [
+        "## Figure 6: the IBM Quito experiment", "",
+        quito.__doc__.strip().replace("\n", " "), "",
+        f"Routing: {rows[0]['routing']}. Estimates from {shots} seeded shots; the ZNE row's CX and depth are the "
+        "scale-5 folded circuit's. qfp's noise model has no idle-time relaxation and is Markovian, so dynamical "
+        "decoupling can only add its X gates' error here; it would help against slow, coherent noise that this "
+        "model (and Aer's) does not contain. Fire Opal, the paper's error suppression, is a closed service: it "
+        "is not imitated.", "",
+        quito.quito_markdown(rows),
+        "What the numbers say (read off the rows above):", "",
+        *[f"- {line}" for line in quito.findings(rows)], "",
+        f"![Figure 6]({png_name})", "",
+    ]
+
+
 def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None) -> dict:
-    """Write ``out_dir/report.md`` and its figure; quick: one route per category."""
+    """Write ``out_dir/report.md`` and its figures; quick: one route per category, Quito with 1 and 2
+    iterations and fewer bootstrap rounds."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     routes = [next(r for r in PAPER_ROUTES if r.category == c) for c in CATEGORIES] if quick else list(PAPER_ROUTES)
     runs = run_routes(routes, seed=seed, progress=progress)
+    quito_rows = quito.run_quito((1, 2) if quick else (1, 2, 3), shots=4000, seed=seed, bootstrap=20 if quick else 100)
+    quito_files = quito.write_quito(quito_rows, out)
     png = out / "route_times.png"
     route_time_png(runs, png)
     md = "\n".join([
@@ -162,6 +184,7 @@ def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None) -> dic
         "Quantum time = sum over every round of its circuit's serial gate time / ASAP critical path (gates only:"
         " no readout latency, network or circuit building); classical = measured heap Dijkstra on this machine.", "",
         route_time_markdown(runs), f"![route times]({png.name})", "",
+        *quito_section(quito_rows, quito_files[-1].name),
     ])
     (out / "report.md").write_text(md)
-    return {"report": out / "report.md", "figure": png, "runs": runs}
+    return {"report": out / "report.md", "figure": png, "runs": runs, "quito": quito_rows, "quito_files": quito_files}

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Reproduce the paper's Table I and Table III from qfp's own runs and estimate full-route times.
+"""Reproduce the paper's Table I, Table III and Figure 6 (the IBM Quito experiment) from qfp's own runs.
 
-Usage: .venv/bin/python scripts/reproduce_paper.py [--quick] [--out out/]   -> OUT/report.md, OUT/route_times.png
+Usage: .venv/bin/python scripts/reproduce_paper.py [--quick] [--out out/]
+  -> OUT/report.md, OUT/route_times.png, OUT/quito.csv, OUT/quito.json, OUT/quito.png
 """
 
 from __future__ import annotations
@@ -23,7 +24,7 @@ def main(argv=None) -> int:
     with Progress() as bar:
         task = bar.add_task("quantum Dijkstra per route", total=3 if args.quick else len(PAPER_ROUTES))
         res = report(args.out, quick=args.quick, seed=args.seed, progress=lambda: bar.advance(task))
-    print(f"wrote {res['report']}, {res['figure']}")
+    print(f"wrote {res['report']}, {res['figure']}, " + ", ".join(map(str, res["quito_files"])))
     return 0
 
 

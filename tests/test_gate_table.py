@@ -27,17 +27,19 @@ def _ry(params):
     return np.array([[c, -s], [s, c]])
 
 
-#: CY with the control on target 0 (the least significant bit), Y on target 1.
-CY = np.array([[1, 0, 0, 0], [0, 0, 0, -1j], [0, 0, 1, 0], [0, 1j, 0, 0]])
+#: iSWAP (symmetric in its two qubits) and its adjoint.
+ISWAP = np.array([[1, 0, 0, 0], [0, 0, 1j, 0], [0, 1j, 0, 0], [0, 0, 0, 1]])
 
 
 @pytest.fixture
 def new_gates():
-    """RY (one angle) and CY (two qubits, a controlled form), declared with one register() call each."""
+    """RY (one angle) and iSWAP (two qubits, not its own inverse: ISWAP_DG is declared beside it, spelled
+    only where an SDK has it), one register() call each."""
     added = [register(GateDef("RY", 1, _ry, params=1, t_cost=None, cirq="ry", qiskit="RYGate", braket="Ry",
                               qasm3="ry", qasm3_braket="ry")),
-             register(GateDef("CY", 2, lambda p: CY, controlled=(1, "Y"), t_cost=None, cirq="CY", qiskit="CYGate",
-                              braket="CY", qasm3=None, qasm3_braket="cy"))]
+             register(GateDef("ISWAP", 2, lambda p: ISWAP, inverse="ISWAP_DG", t_cost=None, cirq="ISWAP",
+                              qiskit="iSwapGate", braket="ISwap", qasm3=None, qasm3_braket="iswap")),
+             register(GateDef("ISWAP_DG", 2, lambda p: ISWAP.conj().T, inverse="ISWAP", t_cost=None, cirq="ISWAP**-1"))]
     yield added
     for g in added:
         unregister(g.name)
@@ -50,7 +52,7 @@ def _equal_up_to_phase(a, b):
 
 def test_a_gate_added_to_the_table_alone_works_in_every_layer(new_gates):
     c = Circuit(3, (make_op("H", 0), make_op("RY", 1, params=(0.7,)), make_op("CX", (0, 2)),
-                    make_op("RY", 2, params=(-1.9,)), make_op("CY", (1, 2))))
+                    make_op("RY", 2, params=(-1.9,)), make_op("ISWAP", (1, 2))))
     ref = unitary(c)
     # The reference simulator against a matrix built here by hand (independent of sim.py).
     ry = lambda t: _ry((t,))  # noqa: E731
@@ -60,8 +62,8 @@ def test_a_gate_added_to_the_table_alone_works_in_every_layer(new_gates):
     cx02 = np.zeros((8, 8))
     for i in range(8):
         cx02[i ^ (4 if i & 1 else 0), i] = 1
-    cy12 = np.kron(CY, eye)
-    expect = cy12 @ kron(eye, eye, ry(-1.9)) @ cx02 @ kron(eye, ry(0.7), eye) @ kron(h, eye, eye)
+    iswap12 = np.kron(ISWAP, eye)
+    expect = iswap12 @ kron(eye, eye, ry(-1.9)) @ cx02 @ kron(eye, ry(0.7), eye) @ kron(h, eye, eye)
     assert np.allclose(ref, expect)
     for sdk in SDKS:
         if sdk == "qasm3":  # this entry gives no stdgates spelling: emit refuses, naming why
@@ -69,13 +71,16 @@ def test_a_gate_added_to_the_table_alone_works_in_every_layer(new_gates):
                 emit(c, sdk)
             continue
         assert _equal_up_to_phase(sdk_unitary(c, sdk), ref), sdk
-    # The inverse from the table: angles negated, CY its own inverse.
+    # The inverse from the table: angles negated, ISWAP -> ISWAP_DG (which Cirq alone spells).
     body = Circuit(3, c.ops[1:])
     assert np.allclose(unitary(body.inverse()) @ unitary(body), np.eye(8))
+    assert _equal_up_to_phase(sdk_unitary(body.inverse(), "cirq"), unitary(body.inverse()))
+    with pytest.raises(Exception, match="ISWAP_DG.*no spelling of it for this target"):
+        emit(body.inverse(), "qiskit")
     # Counts and lowering pass it through; a T count is refused (it has no exact Clifford+T cost).
     assert gate_counts(c, basis=None).gates["RY"] == 2
     assert lower(c, basis=None).ops == c.ops
-    with pytest.raises(GateError, match="gates \\['CY', 'RY'\\] are not in basis 'paper'"):
+    with pytest.raises(GateError, match="gates \\['ISWAP', 'RY'\\] are not in basis 'paper'"):
         lower(c, basis="paper")
     with pytest.raises(GateError, match="RY has no exact Clifford\\+T cost"):
         t_count(c)

@@ -1,3 +1,4 @@
+import json
 import re
 import subprocess
 import sys
@@ -5,6 +6,7 @@ from pathlib import Path
 
 import numpy as np
 
+from qfp_app.quito import findings, quito_markdown
 from qfp_app.reproduce import run_routes
 from qfp_quantum import QuantumMinFinder, grover_round, minimum
 from qfp_quantum.modalities import available_profiles
@@ -27,6 +29,16 @@ def test_reproduce_paper_quick(tmp_path):
     assert not any("n/a" in line for line in t3)  # every bundled modality has the paper's column beside it
     times = [line for line in md.splitlines() if line.startswith("| ") and " ms | " in line and "Category" not in line]
     assert len(times) == 3  # quick mode: one route per category
+    # Figure 6: the report's table and findings are what quito.json's rows say
+    rows = json.loads((tmp_path / "quito.json").read_text())["rows"]
+    assert quito_markdown(rows) in md and all(f"- {line}" in md for line in findings(rows))
+    assert_drawn(tmp_path / "quito.png", min_colors=20, min_ink=0.03)
+    by = {(r["iterations"], r["setup"]): r for r in rows}
+    for k in (1, 2):
+        exact = [by[(k, "noisy")][f"exact_{s}"] for s in ("qiskit", "cirq", "braket")]
+        assert max(exact) - min(exact) < 1e-9  # the three SDKs agree
+        aer = by[(k, "aer-from-backend")]  # Aer's own device model, sampled: qfp's exact value lies in its interval
+        assert aer["ci_low"] <= exact[0] <= aer["ci_high"]
 
 
 def test_recorded_rounds_are_the_rounds_run():

@@ -125,6 +125,8 @@ def noise_from_backend(name: str, *, readout: str = "symmetric") -> NoiseModel:
             if len(qargs) == 2:
                 coupling.append(tuple(qargs))
     basis = tuple(sorted({g for g, _ in gates} | {"MEAS_Z"}))
+    # sqrt(X)^dagger is the same pulse with the opposite phase: gate folding (ZNE) writes it
+    gates.update({("SXDG", qs): gn for (g, qs), gn in list(gates.items()) if g == "SX"})
     source = (f"qiskit_ibm_runtime.fake_provider {type(backend).__name__} ({backend.name}, {backend.num_qubits} "
               f"qubits; entangler {[g for g in ('cx', 'ecr', 'cz') if g in target.operation_names]})")
     if clipped:

@@ -131,6 +131,12 @@ class NoiseModel:
                     out.append(Channel("phase_damping", (q,), lam))
         return out
 
+    def without_readout(self) -> NoiseModel:
+        """The same model with perfect readout (what readout-error mitigation recovers at infinite shots)."""
+        qubits = tuple(QubitNoise(q.t1_s, q.t2_s, 0.0, 0.0) for q in self.qubits)
+        return NoiseModel(self.name, qubits, self.gates, self.coupling_map, self.basis, self.ideal_gates,
+                          self.source + "; readout perfect")
+
     def readout(self, qubit: int) -> tuple[float, float]:
         """(P(read 1 | 0), P(read 0 | 1)) of a physical qubit."""
         qn = self.qubits[qubit]

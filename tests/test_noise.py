@@ -116,7 +116,7 @@ def test_calibration_numbers_come_from_the_fake_backend():
     asym = noise_from_backend("fake_quito", readout="asymmetric")
     assert asym.qubits[0].readout_p10 == b.properties().qubit_property(0)["prob_meas0_prep1"][0]
     for (name, qs), gn in m.gates.items():
-        ibm = {"CX": "cx", "SX": "sx", "X": "x", "RZ": "rz", "PREP_Z": "reset"}[name]
+        ibm = {"CX": "cx", "SX": "sx", "SXDG": "sx", "X": "x", "RZ": "rz", "PREP_Z": "reset"}[name]
         ip = b.target[ibm][qs]
         assert gn.duration_s == ip.duration
         if name in ("CX", "SX", "X") and gn.depolarizing > 0:

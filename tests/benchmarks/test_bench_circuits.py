@@ -82,13 +82,38 @@ def _braket_direct():
 DIRECT = {"cirq": _cirq_direct, "qiskit": _qiskit_direct, "braket": _braket_direct}
 
 
+def _marked_probability(circuit, sdk: str) -> float:
+    """P(a marked index) of a built 4-qubit round, from the SDK's own simulator or parser (qubit 0 = bit 0)."""
+    if sdk == "qasm3":
+        from qiskit.qasm3 import loads
+
+        circuit, sdk = loads(circuit), "qiskit"
+    if sdk == "qiskit":
+        from qiskit.quantum_info import Statevector
+
+        p = Statevector(circuit.remove_final_measurements(inplace=False)).probabilities()
+    elif sdk == "cirq":
+        import cirq
+
+        bare = cirq.Circuit(op for op in circuit.all_operations() if not cirq.is_measurement(op))
+        psi = cirq.Simulator().simulate(bare, qubit_order=cirq.LineQubit.range(N_QUBITS)).final_state_vector
+        p = np.abs(psi.reshape((2,) * N_QUBITS).transpose(range(N_QUBITS - 1, -1, -1)).reshape(-1)) ** 2
+    else:
+        from braket.circuits import Circuit as BraketCircuit
+
+        bare = BraketCircuit([ins for ins in circuit.instructions if type(ins.operator).__name__ != "Measure"])
+        psi = bare.to_unitary()[:, 0]
+        p = np.abs(psi.reshape((2,) * N_QUBITS).transpose(range(N_QUBITS - 1, -1, -1)).reshape(-1)) ** 2
+    return float(p[MARKED].sum())
+
+
 @pytest.mark.parametrize("sdk", ["cirq", "qiskit", "braket", "qasm3"])
 def test_ir_build_and_emit(benchmark, sdk):
     benchmark.group = f"build-4q-grover-{sdk}"
     benchmark.extra_info.update(framework=sdk, solver=f"qfp-ir+emit-{sdk}", N=16, qubits=N_QUBITS)
     emit(grover_round(VALUES, THRESHOLD, 1), sdk)  # import the SDK outside the timing
     out = benchmark(lambda: emit(grover_round(VALUES, THRESHOLD, 1), sdk))
-    assert out is not None
+    assert np.isclose(_marked_probability(out, sdk), 1.0)  # a quarter marked: one iteration finds them
 
 
 @pytest.mark.parametrize("sdk", ["cirq", "qiskit", "braket"])
@@ -96,7 +121,7 @@ def test_sdk_direct_build(benchmark, sdk):
     benchmark.group = f"build-4q-grover-{sdk}"
     benchmark.extra_info.update(framework=sdk, solver=f"{sdk}-direct", N=16, qubits=N_QUBITS)
     out = benchmark(DIRECT[sdk])
-    assert out is not None
+    assert np.isclose(_marked_probability(out, sdk), 1.0)  # the SDK's own build is the same search
 
 
 @pytest.mark.parametrize("oracle", ["marked", "comparator"])

@@ -191,3 +191,16 @@ def test_circuits_the_model_cannot_run_are_refused():
     with pytest.raises(NoiseError, match="unknown SDK 'pennylane'"):
         exact_distribution(route(c, quito).circuit, route(c, quito).noise, "pennylane")
     assert isinstance(quito, NoiseModel)
+
+
+def test_reset_relaxes_alike_in_aer_and_cirq_and_braket_refuses_it():
+    """A mid-circuit reset carries the device's reset duration (relaxation) in both Aer and Cirq."""
+    from qfp_quantum.noise.routing import restrict
+
+    model = restrict(noise_from_backend("fake_quito"), (0, 1))
+    c = Circuit(2, (make_op("X", 0), make_op("PREP_Z", 0), make_op("SX", 0), make_op("CX", (0, 1)),
+                    make_op("MEAS_Z", 0, clbit=0), make_op("MEAS_Z", 1, clbit=1)), num_clbits=2)
+    assert _tv(exact_distribution(c, model, "qiskit"), exact_distribution(c, model, "cirq")) < 1e-9
+    assert model.gates[("PREP_Z", (0,))].duration_s > 0
+    with pytest.raises(NoiseError, match="Braket circuits have no reset"):
+        exact_distribution(c, model, "braket")

@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from types import MappingProxyType
 
 from ..errors import QuantumError
 from ..gates import GATES
@@ -91,6 +92,10 @@ class NoiseModel:
     basis: tuple[str, ...] | None = None
     ideal_gates: tuple[str, ...] = ()
     source: str = ""
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "qubits", tuple(self.qubits))
+        object.__setattr__(self, "gates", MappingProxyType(dict(self.gates)))  # read-only, like the rest
 
     @property
     def num_qubits(self) -> int:

@@ -86,7 +86,7 @@ def aer_noise_model(circuit: Circuit, noise: NoiseModel):
         g = GATES[op.name]
         # Aer keys errors by instruction and qubits, and composes a second error added for the same key:
         # one entry per (gate, qubits), whatever its angles (a gate's noise does not depend on them).
-        if g.kind != "unitary" or (op.name, op.qubits) in done:
+        if g.kind == "measure" or (op.name, op.qubits) in done:
             continue
         done.add((op.name, op.qubits))
         error = None
@@ -96,7 +96,8 @@ def aer_noise_model(circuit: Circuit, noise: NoiseModel):
                 e = ident.tensor(e) if ch.qubits[0] == op.qubits[0] else e.tensor(ident)
             error = e if error is None else error.compose(e)
         if error is not None:
-            model.add_quantum_error(error, qiskit_gate(op.name, op.params).name, list(op.qubits), warnings=False)
+            name = "reset" if g.kind == "prepare" else qiskit_gate(op.name, op.params).name
+            model.add_quantum_error(error, name, list(op.qubits), warnings=False)
     for op in circuit.ops:
         if GATES[op.name].kind == "measure":
             q = op.targets[0]

@@ -190,3 +190,47 @@ def test_qiskit_simulator_native_form_same_unitary(circuit):
     from qfp_quantum.emit.to_qiskit import to_qiskit
 
     assert _same(Operator(to_qiskit(circuit, simulator_native=True)).data, unitary(circuit))
+
+
+def _qasm_programs():
+    """Every builder, a lowered round with feed-forward, and a measured comparator round."""
+    out = dict(_builders())
+    out["lowered-feed-forward"] = lower(grover_round([3.0, 1.0, 4.0, 1.0, 0.0, 2.0, 8.0, 9.0], 2.0, 1),
+                                        strategy="logical-and", basis="paper")
+    out["measured-comparator"] = grover_round([3.0, 1.0, 2.0, 0.5, 7.0], 2.5, 1, oracle="comparator")
+    return out
+
+
+@pytest.mark.parametrize("name", list(_qasm_programs()))
+@pytest.mark.parametrize("target", ["qasm3", "qasm3-braket"])
+def test_third_party_parsers_accept_every_program(name, target):
+    """openqasm3's reference parser takes both forms; pyqasm's semantic analyser takes the h-mcx-h form
+    (it refuses ctrl(k) @ z for k >= 2, valid OpenQASM 3 as that is)."""
+    import openqasm3
+    import pyqasm
+
+    c = _qasm_programs()[name]
+    for form in ("ctrl", "h-mcx-h"):
+        openqasm3.parse(emit(c, target, mcz=form))
+    pyqasm.loads(emit(c, target, mcz="h-mcx-h")).validate()
+
+
+@given(random_circuits())
+@settings(max_examples=25, deadline=None)
+def test_h_mcx_h_form_is_the_same_unitary_and_pyqasm_reads_it(circuit):
+    import pyqasm
+    from qiskit.qasm3 import loads
+    from qiskit.quantum_info import Operator
+
+    text = emit(circuit, "qasm3", mcz="h-mcx-h")
+    assert "@ z" not in text.replace("ctrl @ z", "")  # no multi-controlled Z left
+    pyqasm.loads(text).validate()
+    assert _same(Operator(loads(text)).data, unitary(circuit))
+
+
+def test_emit_options_are_checked():
+    c = grover_round([3.0, 1.0, 4.0, 1.0], 2.0, 1)
+    with pytest.raises(EmitError, match=r"unknown multi-controlled Z form 'hzh'; allowed: \('ctrl', 'h-mcx-h'\)"):
+        emit(c, "qasm3", mcz="hzh")
+    with pytest.raises(EmitError, match=r"target 'cirq' takes no option\(s\) \['mcz'\]; allowed: none"):
+        emit(c, "cirq", mcz="h-mcx-h")

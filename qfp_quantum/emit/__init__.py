@@ -24,13 +24,18 @@ __all__ = ["BIG_ENDIAN", "TARGETS", "emit", "sdk_unitary", "to_ir_order", "unsup
 NEEDS = {"cirq": "cirq", "qiskit": "qiskit", "braket": "braket.circuits"}
 
 
-def emit(circuit: Circuit, target: str):
+def emit(circuit: Circuit, target: str, **options):
     """cirq.Circuit | qiskit.QuantumCircuit | braket.circuits.Circuit | OpenQASM 3 text (str;
-    "qasm3-braket" is the same program in Braket's gate names)."""
+    "qasm3-braket" is the same program in Braket's gate names). Options: the OpenQASM 3 targets take
+    ``mcz="ctrl" | "h-mcx-h"`` (see :mod:`qfp_quantum.emit.to_qasm3`); the others take none."""
     if not isinstance(circuit, Circuit):
         raise EmitError(f"emit needs a qfp_quantum Circuit, got {type(circuit).__name__}")
     if target not in TARGETS:
         raise EmitError(f"unknown emit target {target!r}; allowed: {TARGETS}")
+    allowed = {"mcz"} if target.startswith("qasm3") else set()
+    if set(options) - allowed:
+        raise EmitError(f"target {target!r} takes no option(s) {sorted(set(options) - allowed)}; "
+                        f"allowed: {sorted(allowed) or 'none'}")
     if target in NEEDS:
         require(NEEDS[target], f"emitting to {target}")
     if target == "cirq":
@@ -47,7 +52,7 @@ def emit(circuit: Circuit, target: str):
         return to_braket(circuit)
     from .to_qasm3 import to_qasm3
 
-    return to_qasm3(circuit, "stdgates" if target == "qasm3" else "braket")
+    return to_qasm3(circuit, "stdgates" if target == "qasm3" else "braket", **options)
 
 
 def sdk_unitary(circuit: Circuit, target: str) -> np.ndarray:

@@ -15,7 +15,7 @@ import numpy as np
 
 from qfp_quantum import emit, grover_round
 from qfp_quantum import mitigation as mit
-from qfp_quantum.ir import Circuit, make_op
+from qfp_quantum.ir import Circuit
 from qfp_quantum.noise import exact_distribution, noise_from_backend, route, uniform_noise
 
 from .plots import pyplot
@@ -30,16 +30,15 @@ def _ideal(circuit: Circuit) -> np.ndarray:
     return exact_distribution(circuit, uniform_noise(0, 0, 0, num_qubits=circuit.num_qubits), "qiskit")
 
 
-def _aer_device(routed, shots: int, seed: int) -> tuple[int, int]:
-    """(hits, shots) of the routed circuit, on its device qubits, under Aer's own model of the device."""
+def _aer_device(routed, shots: int, seed: int) -> tuple[dict[int, int], int]:
+    """({outcome: count}, shots) of the routed circuit, on its device qubits, under Aer's own model of the
+    device."""
     from qiskit_aer import AerSimulator
     from qiskit_ibm_runtime.fake_provider import FakeQuitoV2
 
-    phys = routed.physical
-    wide = Circuit(5, tuple(make_op(op.name, [phys[q] for q in op.targets], params=op.params, clbit=op.clbit)
-                            for op in routed.circuit.ops), (), routed.circuit.num_clbits)
-    counts = AerSimulator.from_backend(FakeQuitoV2()).run(emit(wide, "qiskit"), shots=shots,
-                                                           seed_simulator=seed).result().get_counts()
+    backend = FakeQuitoV2()
+    counts = AerSimulator.from_backend(backend).run(emit(routed.on_device(backend.num_qubits), "qiskit"), shots=shots,
+                                                     seed_simulator=seed).result().get_counts()
     return {int(k.replace(" ", ""), 2): v for k, v in counts.items()}, shots
 
 

@@ -72,10 +72,11 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
     if not circuit.measured_clbits:
         raise QuantumError("circuit measures nothing; build it with measure=True")
     check_capacity(circuit.num_qubits, backend)
-    if noise is not None:
-        if backend not in NOISY_BACKENDS:
-            raise QuantumError(f"backend {backend!r} cannot take noise; noisy backends: {sorted(NOISY_BACKENDS)}")
+    if noise is not None and backend not in NOISY_BACKENDS:
+        raise QuantumError(f"backend {backend!r} cannot take noise; noisy backends: {sorted(NOISY_BACKENDS)}")
+    if backend != "emulator":
         require(NEEDS[backend], f"backend {backend!r}")
+    if noise is not None:
         probs = exact_distribution(circuit, noise, NOISY_BACKENDS[backend])
         draws = np.random.default_rng(seed).multinomial(shots, probs / probs.sum())
         return {int(i): int(draws[i]) for i in np.flatnonzero(draws)}
@@ -85,7 +86,6 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
             raise QuantumError("the emulator runs Grover rounds only (a circuit from grover_round / GroverTemplate)")
         return emulate_counts(m["n_qubits_index"], m["marked_indices"], m["iterations"], shots,
                               np.random.default_rng(seed))
-    require(NEEDS[backend], f"backend {backend!r}")
     return {"cirq": _cirq, "cirq-dm": _cirq, "qsim": _cirq, "qiskit-aer": _aer, "qiskit-aer-dm": _aer,
             "braket-sv": _braket, "braket-dm": _braket}[backend](circuit, backend, int(shots), seed)
 

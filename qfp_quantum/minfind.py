@@ -186,18 +186,18 @@ def _durr_hoyer_emulated(v: np.ndarray, y: int, limit: int, cap: float, n_index:
     rand = random.Random(int(rng.integers(2**63))).random
     size = 2**n_index
     history = [y]
-    state = {"marked": np.flatnonzero(v < v[y]).tolist()}
-    state["theta"] = math.asin(math.sqrt(len(state["marked"]) / size))
+    marked = np.flatnonzero(v < v[y]).tolist()
+    theta = math.asin(math.sqrt(len(marked) / size))
 
     def attempt(k: int) -> bool:
-        marked = state["marked"]
+        nonlocal marked, theta
         if record is not None:
             record.append((v.size, k, tuple(marked)))
-        if marked and rand() < math.sin((2 * k + 1) * state["theta"]) ** 2:
+        if marked and rand() < math.sin((2 * k + 1) * theta) ** 2:
             y = marked[int(rand() * len(marked))]
             history.append(y)
-            state["marked"] = marked = np.flatnonzero(v < v[y]).tolist()
-            state["theta"] = math.asin(math.sqrt(len(marked) / size))
+            marked = np.flatnonzero(v < v[y]).tolist()
+            theta = math.asin(math.sqrt(len(marked) / size))
             return True
         return False
 

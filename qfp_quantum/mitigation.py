@@ -23,7 +23,7 @@ import numpy as np
 from .emit import emit
 from .errors import QuantumError
 from .extras import require
-from .ir import Circuit, make_op
+from .ir import Circuit
 from .noise.model import NoiseModel
 from .noise.routing import RoutedCircuit, from_qiskit
 from .noise.to_sdks import confusion, exact_distribution
@@ -108,15 +108,11 @@ def dynamical_decoupling(routed: RoutedCircuit, backend_name: str) -> Circuit:
     from .noise.calibration import _resolve
 
     backend = _resolve(backend_name)()
-    phys = routed.physical
-    wide = Circuit(backend.num_qubits, tuple(
-        make_op(op.name, [phys[q] for q in op.targets], params=op.params, clbit=op.clbit)
-        for op in routed.circuit.ops), (), routed.circuit.num_clbits, routed.circuit.name)
     durations = backend.target.durations()
     pm = PassManager([ALAPScheduleAnalysis(durations), PadDynamicalDecoupling(durations, [XGate(), XGate()])])
-    c, physical = from_qiskit(pm.run(emit(wide, "qiskit")))
-    if physical != phys:
-        raise QuantumError(f"dynamical decoupling touched qubits {physical}, not the circuit's {phys}")
+    c, physical = from_qiskit(pm.run(emit(routed.on_device(backend.num_qubits), "qiskit")))
+    if physical != routed.physical:
+        raise QuantumError(f"dynamical decoupling touched qubits {physical}, not the circuit's {routed.physical}")
     return c
 
 

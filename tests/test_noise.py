@@ -22,7 +22,7 @@ from qfp_quantum.noise import (
     route,
     uniform_noise,
 )
-from qfp_quantum.noise.calibration import _avg_infidelity, _relaxation_kraus
+from qfp_quantum.noise.calibration import _avg_infidelity, _paulis, _relaxation_kraus
 
 ONE = ["H", "X", "Y", "Z", "S", "SDG", "T", "TDG", "SX", "SXDG"]
 SDKS = ("qiskit", "cirq", "braket")
@@ -123,7 +123,7 @@ def test_calibration_numbers_come_from_the_fake_backend():
             # depolarizing + relaxation reproduce the reported average gate infidelity
             d = 2 ** len(qs)
             dep = [np.sqrt(1 - gn.depolarizing) * np.eye(d)]
-            dep += [np.sqrt(gn.depolarizing / (d * d - 1)) * P for P in _pauli_basis(len(qs))[1:]]
+            dep += [np.sqrt(gn.depolarizing / (d * d - 1)) * P for P in _paulis(len(qs))[1:]]
             relax = [np.eye(1)]
             for q in qs:
                 relax = [np.kron(r, k) for k in relax for r in _relaxation_kraus(m.qubits[q], gn.duration_s)]
@@ -133,14 +133,6 @@ def test_calibration_numbers_come_from_the_fake_backend():
         big = noise_from_backend(name)
         assert big.num_qubits in (127, 133) and len(big.coupling_map) > 100
         assert {"CX", "CZ"} & set(big.basis)
-
-
-def _pauli_basis(n):
-    one = [np.eye(2), np.array([[0, 1], [1, 0]]), np.array([[0, -1j], [1j, 0]]), np.diag([1, -1])]
-    out = one
-    for _ in range(n - 1):
-        out = [np.kron(a, b) for a in out for b in one]
-    return out
 
 
 def test_relaxation_gives_the_t1_and_t2_decays():

@@ -32,6 +32,12 @@ class RoutedCircuit:
     noise: NoiseModel
     method: str
 
+    def on_device(self, num_qubits: int) -> Circuit:
+        """The routed circuit over the device's own ``num_qubits`` qubits (circuit qubit i -> physical[i])."""
+        ops = tuple(make_op(op.name, [self.physical[q] for q in op.targets], params=op.params, clbit=op.clbit)
+                    for op in self.circuit.ops)
+        return Circuit(num_qubits, ops, (), self.circuit.num_clbits, self.circuit.name)
+
 
 def restrict(noise: NoiseModel, physical: tuple[int, ...]) -> NoiseModel:
     """The model on device qubits ``physical`` renumbered 0..k-1 (gate entries and coupling map too)."""

@@ -36,9 +36,8 @@ def _measurements(circuit: Circuit):
         raise NoiseError("the circuit measures nothing; noisy distributions are over measured bits")
     if any(GATES[op.name].basis != "Z" for op in meas):
         raise NoiseError("noisy runs measure in the Z basis only (lower without AND_DAG)")
-    k = len(circuit.ops)
     first = next(i for i, op in enumerate(circuit.ops) if GATES[op.name].kind == "measure")
-    if any(GATES[op.name].kind != "measure" for op in circuit.ops[first:k]):
+    if any(GATES[op.name].kind != "measure" for op in circuit.ops[first:]):
         raise NoiseError("noisy runs take circuits that measure at the end only")
     body = Circuit(circuit.num_qubits, circuit.ops[:first], circuit.registers, circuit.num_clbits, circuit.name)
     return body, meas

@@ -11,6 +11,12 @@
 
 Oracle calls count Grover iterations (each applies the oracle once); circuits count rounds run;
 shots = circuits x shots per circuit.
+
+``noise``: a :class:`~qfp_quantum.noise.NoiseModel`. On the density-matrix backends every round is
+routed (or lowered, for an all-to-all model) and run under it; on ``"emulator"`` the noisy emulator
+(:mod:`qfp_quantum.noise.emulator`) gives each round's outcome distribution. A measured index is
+still checked classically against the threshold, so noise slows the search and never makes it
+accept a larger value.
 """
 
 from __future__ import annotations
@@ -18,13 +24,16 @@ from __future__ import annotations
 import math
 import random
 from dataclasses import dataclass, field
+from functools import lru_cache
 
 import numpy as np
 
-from .backends import BACKENDS, emulate_counts, run
+from .backends import BACKENDS, NOISY_BACKENDS, emulate_counts, run
 from .errors import QuantumError
 from .library import ORACLES, GroverTemplate, index_qubits
 from .limits import check_circuit_values, check_emulated_values, check_shots
+from .noise import NoiseModel, route
+from .noise.emulator import NoisyRounds, check_emulable, max_iterations
 from .quantize import check_values
 
 METHODS = ("durr-hoyer", "paper")
@@ -45,6 +54,7 @@ class MinResult:
     backend: str
     history: tuple[int, ...] = field(default=(), repr=False)  # successive guesses (indices)
     calls_to_best: int = 0  # oracle calls spent when the returned index was first measured
+    noise: str | None = None  # the noise model's name, None for an ideal run
 
     @property
     def cost(self) -> dict[str, int]:
@@ -57,24 +67,49 @@ def durr_hoyer_budget(n: int) -> int:
     return int(math.ceil(22.5 * math.sqrt(n) + 1.4 * math.log2(max(n, 2)) ** 2))
 
 
-class _Sampler:
-    """One measured outcome source for rounds over fixed values; the emulator never builds circuits."""
+@lru_cache(maxsize=32)
+def _marked_rounds(noise: NoiseModel, n_index: int) -> NoisyRounds:
+    """The marked oracle's noisy rounds depend on the index width only: shared by every search."""
+    return NoisyRounds(noise, 2**n_index)
 
-    def __init__(self, values: np.ndarray, backend: str, oracle: str, rng: np.random.Generator):
-        self.values, self.backend, self.oracle, self.rng = values, backend, oracle, rng
+
+class _Sampler:
+    """One measured outcome source for rounds over fixed values: the emulator (ideal or noisy) never
+    builds circuits; the SDK backends run the template's circuit, routed first under noise."""
+
+    def __init__(self, values: np.ndarray, backend: str, oracle: str, rng: np.random.Generator,
+                 noise: NoiseModel | None = None):
+        self.values, self.backend, self.oracle, self.rng, self.noise = values, backend, oracle, rng, noise
         self.n_index = index_qubits(values.size)
         self._templates: dict[int, GroverTemplate] = {}
+        self._routed: dict = {}
+        self._rounds = None
+        if noise is not None and backend == "emulator" and values.size > 1:
+            self._rounds = (_marked_rounds(noise, self.n_index) if oracle == "marked"
+                            else NoisyRounds(noise, values.size, oracle=oracle, values=values))
 
     def sample(self, threshold: float, k: int, shots: int) -> dict[int, int]:
         if self.backend == "emulator":
-            return emulate_counts(self.n_index, np.flatnonzero(self.values < threshold), k, shots, self.rng)
+            marked = np.flatnonzero(self.values < threshold)
+            if self._rounds is None:
+                return emulate_counts(self.n_index, marked, k, shots, self.rng)
+            probs = self._rounds.distributions(marked, max_iterations(self.n_index), threshold)[k]
+            draws = self.rng.multinomial(shots, probs)
+            return {int(i): int(draws[i]) for i in np.flatnonzero(draws)}
         if k not in self._templates:
             self._templates[k] = GroverTemplate(self.values, k, oracle=self.oracle)
         circuit = self._templates[k].circuit(threshold)
-        return run(circuit, backend=self.backend, shots=shots, seed=int(self.rng.integers(2**31)))
+        seed = int(self.rng.integers(2**31))
+        if self.noise is None:
+            return run(circuit, backend=self.backend, shots=shots, seed=seed)
+        key = (k, circuit.meta["marked_indices"])
+        if key not in self._routed:
+            self._routed[key] = route(circuit, self.noise)
+        routed = self._routed[key]
+        return run(routed.circuit, backend=self.backend, shots=shots, seed=seed, noise=routed.noise)
 
 
-def _check(values, backend, method, oracle, shots):
+def _check(values, backend, method, oracle, shots, noise=None):
     v = check_values(values)
     if backend not in BACKENDS:
         raise QuantumError(f"unknown backend {backend!r}; allowed: {BACKENDS}")
@@ -87,6 +122,15 @@ def _check(values, backend, method, oracle, shots):
         check_emulated_values(v.size)
     else:
         check_circuit_values(v.size, oracle)
+    if noise is not None:
+        if not isinstance(noise, NoiseModel):
+            raise QuantumError(f"noise must be a qfp_quantum.noise.NoiseModel (noise_from_backend, uniform_noise), "
+                               f"got {type(noise).__name__}")
+        if backend != "emulator" and backend not in NOISY_BACKENDS:
+            raise QuantumError(f"backend {backend!r} cannot take noise; noisy backends: "
+                               f"{['emulator', *sorted(NOISY_BACKENDS)]}")
+        if backend == "emulator":
+            check_emulable(noise, v.size)
     return v
 
 
@@ -112,19 +156,20 @@ def bbht_stage_loop(limit: int, cap: float, draw_k, attempt) -> tuple[int, int, 
 
 def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", oracle: str = "marked",
             shots: int | None = None, seed: int | np.random.Generator | None = None,
-            budget: int | None = None, record: list | None = None) -> MinResult:
+            budget: int | None = None, record: list | None = None, noise: NoiseModel | None = None) -> MinResult:
     """Index of the minimum of ``values`` by quantum minimum finding (see module docstring).
 
     shots: per circuit (default 1 for durr-hoyer, 64 for paper). budget: oracle calls for
     durr-hoyer (default :func:`durr_hoyer_budget`). Ties: any index holding the minimum counts.
     """
     shots = (1 if method == "durr-hoyer" else 64) if shots is None else shots
-    v = _check(values, backend, method, oracle, shots)
+    v = _check(values, backend, method, oracle, shots, noise)
     rng = seed if isinstance(seed, np.random.Generator) else np.random.default_rng(seed)
-    sampler = _Sampler(v, backend, oracle, rng)
+    sampler = _Sampler(v, backend, oracle, rng, noise)
+    noise_name = None if noise is None else noise.name
     n = v.size
     if n == 1:
-        return MinResult(0, float(v[0]), 0, 0, 0, 0, method, backend, (0,))
+        return MinResult(0, float(v[0]), 0, 0, 0, 0, method, backend, (0,), noise=noise_name)
     y = int(rng.integers(n))
     history = [y]
 
@@ -140,7 +185,7 @@ def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", or
         if limit < 0:
             raise QuantumError(f"budget must be >= 0 oracle calls, got {budget}")
         cap = math.sqrt(2**sampler.n_index)
-        if backend == "emulator" and shots == 1:
+        if backend == "emulator" and shots == 1 and noise is None:
             return _durr_hoyer_emulated(v, y, limit, cap, sampler.n_index, rng, record)
 
         def attempt(k: int) -> bool:
@@ -172,7 +217,7 @@ def minimum(values, *, backend: str = "emulator", method: str = "durr-hoyer", or
             best_at = calls
     # every Grover iteration applies the oracle once
     return MinResult(int(y), float(v[y]), calls, circuits, circuits * shots, rounds, method, backend,
-                     tuple(history), best_at)
+                     tuple(history), best_at, noise_name)
 
 
 def _durr_hoyer_emulated(v: np.ndarray, y: int, limit: int, cap: float, n_index: int,
@@ -221,16 +266,18 @@ class QuantumMinFinder:
 
     def __init__(self, backend: str = "emulator", method: str = "durr-hoyer", oracle: str = "marked", *,
                  shots: int | None = None, seed: int | None = 0, budget: int | None = None,
-                 record: bool = False) -> None:
-        _check([0.0], backend, method, oracle, 1 if shots is None else shots)
+                 record: bool = False, noise: NoiseModel | None = None) -> None:
+        _check([0.0], backend, method, oracle, 1 if shots is None else shots, noise)
         self.backend, self.method, self.oracle, self.shots, self.budget = backend, method, oracle, shots, budget
+        self.noise = noise
         self.rng = np.random.default_rng(seed)
         self.rounds: list | None = [] if record else None  # (N, k, marked indices) of every round run
 
     def find_min(self, values) -> QuantumMinFound:
         res = minimum(values, backend=self.backend, method=self.method, oracle=self.oracle, shots=self.shots,
-                      seed=self.rng, budget=self.budget, record=self.rounds)
+                      seed=self.rng, budget=self.budget, record=self.rounds, noise=self.noise)
         return QuantumMinFound(res.index, {"calls": 1, **res.cost})
 
     def __repr__(self) -> str:
-        return f"QuantumMinFinder(backend={self.backend!r}, method={self.method!r}, oracle={self.oracle!r})"
+        noise = "" if self.noise is None else f", noise={self.noise.name!r}"
+        return f"QuantumMinFinder(backend={self.backend!r}, method={self.method!r}, oracle={self.oracle!r}{noise})"

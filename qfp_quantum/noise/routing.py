@@ -1,9 +1,10 @@
 """Lower and route a circuit to a device's native gates and coupling map before a noisy run.
 
-Qiskit's transpiler does it (``transpile`` with the noise model's basis and coupling map, seeded),
-and the routed circuit comes back as a qfp IR circuit over the physical qubits it uses, renumbered
-0..k-1, with the noise model restricted to those qubits: that one routed circuit is what Aer, Cirq and
-Braket all run. The record says which method routed it."""
+Qiskit's transpiler does it (``transpile`` with the noise model's basis and coupling map, seeded);
+an all-to-all model without a basis takes qfp's own lowering instead. The routed circuit comes back
+as a qfp IR circuit over the physical qubits it uses, renumbered 0..k-1, with the noise model
+restricted to those qubits: that one routed circuit is what Aer, Cirq and Braket all run. The record
+says which method routed it."""
 
 from __future__ import annotations
 
@@ -13,6 +14,7 @@ from ..emit import emit
 from ..extras import require
 from ..gates import GATES
 from ..ir import Circuit, Op, make_op
+from ..lower import lower
 from .model import NoiseError, NoiseModel
 
 #: Qiskit instruction name -> qfp gate name, for what the transpiler returns in a device basis
@@ -20,6 +22,7 @@ FROM_QISKIT = {"x": "X", "sx": "SX", "sxdg": "SXDG", "rz": "RZ", "cx": "CX", "cz
                "sdg": "SDG", "t": "T", "tdg": "TDG", "y": "Y", "z": "Z", "swap": "SWAP", "reset": "PREP_Z",
                "measure": "MEAS_Z"}
 TO_QISKIT = {v: k for k, v in FROM_QISKIT.items()}
+ALL_TO_ALL = "qfp lower(strategy='clean-ancilla', basis='clifford+t'), all-to-all (no routing)"
 
 
 @dataclass(frozen=True)
@@ -83,10 +86,25 @@ def from_qiskit(qc) -> tuple[Circuit, tuple[int, ...]]:
     return Circuit(max(len(physical), 1), tuple(out), (), qc.num_clbits, qc.name), physical
 
 
+def lower_for_noise(circuit: Circuit) -> Circuit:
+    """The lowering of every all-to-all noisy run: multi-controlled gates by a clean-ancilla Toffoli
+    ladder, then Clifford+T (1- and 2-qubit gates, which a noise model has entries for)."""
+    return lower(circuit, strategy="clean-ancilla", basis="clifford+t")
+
+
 def route(circuit: Circuit, noise: NoiseModel, *, optimization_level: int = 1, seed: int = 0) -> RoutedCircuit:
-    """``circuit`` in ``noise``'s native basis on its coupling map (Qiskit's transpiler, seeded)."""
+    """``circuit`` ready for a noisy run on ``noise``: in its native basis on its coupling map
+    (Qiskit's transpiler, seeded) or, for an all-to-all model without a basis (``uniform_noise``),
+    lowered by qfp (:func:`lower_for_noise`, no routing needed)."""
+    if noise.basis is None and noise.coupling_map is None:
+        lowered = lower_for_noise(circuit)
+        if lowered.num_qubits > noise.num_qubits:
+            raise NoiseError(f"the lowered circuit has {lowered.num_qubits} qubits; noise model {noise.name!r} has "
+                             f"{noise.num_qubits}")
+        return RoutedCircuit(lowered, tuple(range(lowered.num_qubits)), noise, ALL_TO_ALL)
     if noise.basis is None:
-        return RoutedCircuit(circuit, tuple(range(circuit.num_qubits)), noise, "none (the model has no native basis)")
+        raise NoiseError(f"noise model {noise.name!r} has a coupling map but no native basis; give it a basis to "
+                         "route to")
     if circuit.num_qubits > noise.num_qubits:
         raise NoiseError(f"circuit has {circuit.num_qubits} qubits; device {noise.name!r} has {noise.num_qubits}")
     qiskit = require("qiskit", "routing to a device")

@@ -146,7 +146,7 @@ def markdown(rows: list[dict]) -> str:
 
 
 def plot(rows: list[dict], path: Path) -> Path:
-    plt = pyplot()
+    plt = pyplot
     fig, ax = plt.subplots(figsize=(6.4, 4))
     for kind, mk in zip(KINDS, "os"):
         sel = [r for r in rows if r["kind"] == kind]

@@ -4,12 +4,14 @@ copy against what the code computes now."""
 
 from __future__ import annotations
 
+import json
 import re
 from collections.abc import Callable
+from pathlib import Path
 
 from qfp_graph import PAPER_ROUTES
 
-from . import quito
+from . import emulator_validation, noise_tolerance, quito, shots_iterations
 from .count_table import count_rows, markdown
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
@@ -22,7 +24,30 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "t-cnot": lambda: markdown(count_rows(levels=(3,))),
     "table3": lambda: table3_markdown(run_routes(PAPER_ROUTES, seed=0)),
     "quito": lambda: _quito(quito.run_quito((1, 2, 3), shots=4000, seed=0, bootstrap=100)),
+    # from the committed full runs (minutes to hours): the tests recompute cells of each and compare
+    "noisy-emulator": lambda: _from_results("emulator_validation", lambda rows, d: emulator_validation.markdown(rows)),
+    "noise-tolerance": lambda: _from_results("noise_tolerance",
+                                             lambda rows, d: noise_tolerance.markdown(rows, d["published_p2"])),
+    "shots-iterations": lambda: _from_results("shots_iterations", _shots),
 }
+RESULTS = Path(__file__).resolve().parents[1] / "results"
+
+
+def load_results(name: str) -> dict:
+    """A committed result file: results/NAME.json (command, provenance, rows, ...)."""
+    return json.loads((RESULTS / f"{name}.json").read_text())
+
+
+def _from_results(name: str, render) -> str:
+    data = load_results(name)
+    text = render(data["rows"], data)
+    prov = data["provenance"]
+    return text + (f"\nMade by `{data['command']}` on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
+                   f"{prov['date_utc']} UTC.\n")
+
+
+def _shots(rows: list[dict], data: dict) -> str:
+    return shots_iterations.markdown(rows) + "\n" + "".join(f"- {line}\n" for line in shots_iterations.findings(rows))
 
 
 def _quito(rows: list[dict]) -> str:

@@ -4,13 +4,14 @@ bound) and the critical path of an as-soon-as-possible schedule (gates on disjoi
 
 Profiles live in ``qfp_quantum/profiles/*.toml``; a user's own file is loaded by path. Each gate
 entry has ``time``, ``unit`` (s, ms, us, ns) and ``source``. Looking up a gate a profile lacks is an
-error, never a zero.
+error, never a zero. An optional ``[errors.NAME]`` table (two_qubit, one_qubit, readout) gives
+published error probabilities, each with ``value`` and ``source``.
 """
 
 from __future__ import annotations
 
 import tomllib
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from pathlib import Path
 
 from .errors import QuantumError
@@ -19,7 +20,8 @@ from .lower import BASES, lower
 
 PROFILE_DIR = Path(__file__).parent / "profiles"
 UNITS = {"s": 1.0, "ms": 1e-3, "us": 1e-6, "ns": 1e-9}
-ALIASES = {"SDG": "S", "TDG": "T"}  # the paper counts S-dagger and T-dagger as S and T
+ALIASES = {"SDG": "S", "TDG": "T"}
+ERROR_KINDS = ("two_qubit", "one_qubit", "readout")  # the paper counts S-dagger and T-dagger as S and T
 
 
 class ModalityError(QuantumError):
@@ -34,6 +36,8 @@ class Profile:
     description: str
     gate_time_s: dict[str, float]
     source: dict[str, str]
+    error: dict[str, float] = field(default_factory=dict)  # published error probabilities by kind
+    error_source: dict[str, str] = field(default_factory=dict)
 
     def time_s(self, gate: str) -> float:
         g = ALIASES.get(gate, gate)
@@ -75,7 +79,18 @@ def load_profile(name_or_path: str | Path) -> Profile:
         if not str(entry["source"]).strip():
             raise ModalityError(f"profile {path.name}: gate {g} needs a cited source")
         times[g.upper()], sources[g.upper()] = t, str(entry["source"])
-    return Profile(str(data.get("name", path.stem)), str(data.get("description", "")), times, sources)
+    errors, error_sources = {}, {}
+    for kind, entry in data.get("errors", {}).items():
+        if kind not in ERROR_KINDS:
+            raise ModalityError(f"profile {path.name}: error kind {kind!r}; allowed: {ERROR_KINDS}")
+        if not isinstance(entry, dict) or "value" not in entry or not str(entry.get("source", "")).strip():
+            raise ModalityError(f"profile {path.name}: errors.{kind} needs a value and a cited source")
+        v = float(entry["value"])
+        if not 0.0 <= v <= 1.0:
+            raise ModalityError(f"profile {path.name}: errors.{kind} must be a probability in [0, 1], got {v}")
+        errors[kind], error_sources[kind] = v, str(entry["source"])
+    return Profile(str(data.get("name", path.stem)), str(data.get("description", "")), times, sources, errors,
+                   error_sources)
 
 
 @dataclass(frozen=True)

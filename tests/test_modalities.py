@@ -43,6 +43,17 @@ def test_superconducting_numbers_come_from_the_fake_backend():
     assert p.time_s("PREP_Z") == pytest.approx(t["reset"][(0,)].duration)
     assert p.time_s("MEAS_X") == pytest.approx(p.time_s("H") + p.time_s("MEAS_Z"))
     assert p.time_s("PREP_X") == pytest.approx(p.time_s("PREP_Z") + p.time_s("H"))
+    # its published error rates: medians of the same calibration
+    medians = {kind: float(np.median([v.error for v in t[g].values() if v is not None and v.error is not None]))
+               for kind, g in (("two_qubit", "ecr"), ("one_qubit", "sx"), ("readout", "measure"))}
+    for kind, m in medians.items():
+        assert p.error[kind] == pytest.approx(m, rel=1e-3), kind
+
+
+def test_every_bundled_profile_cites_a_two_qubit_error_rate():
+    for name in available_profiles():
+        p = load_profile(name)
+        assert 0 < p.error["two_qubit"] < 0.05 and p.error_source["two_qubit"].strip(), name
 
 
 def test_trapped_ion_numbers_come_from_the_braket_schema():
@@ -132,6 +143,12 @@ def test_user_profile_and_errors(tmp_path):
         load_profile(bad)
     bad.write_text('[gates.H]\ntime = 1\nunit = "ns"\n')
     with pytest.raises(ModalityError, match=r"lacks \['source'\]"):
+        load_profile(bad)
+    bad.write_text('[gates.H]\ntime = 1\nunit = "ns"\nsource = "x"\n[errors.two_qubit]\nvalue = 2\nsource = "x"\n')
+    with pytest.raises(ModalityError, match=r"errors.two_qubit must be a probability in \[0, 1\], got 2.0"):
+        load_profile(bad)
+    bad.write_text('[gates.H]\ntime = 1\nunit = "ns"\nsource = "x"\n[errors.crosstalk]\nvalue = 0.1\nsource = "x"\n')
+    with pytest.raises(ModalityError, match="error kind 'crosstalk'"):
         load_profile(bad)
     bad.write_text("not = [toml")
     with pytest.raises(ModalityError, match="not valid TOML"):

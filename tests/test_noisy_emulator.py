@@ -15,7 +15,12 @@ from qfp_quantum.backends import success_probability
 from qfp_quantum.errors import QuantumError
 from qfp_quantum.ir import Circuit, make_op
 from qfp_quantum.noise import NoiseError, exact_distribution, noise_from_backend, uniform_noise
-from qfp_quantum.noise.emulator import MAX_NOISY_EMULATED_VALUES, NoisyRounds, _apply_pauli_channel, _Frame
+from qfp_quantum.noise.emulator import (
+    MAX_NOISY_EMULATED_VALUES,
+    NoisyRounds,
+    _apply_pauli_channel,
+    _Frame,
+)
 from qfp_quantum.noise.pauli_frame import block_errors
 from qfp_quantum.sim import unitary
 

@@ -18,10 +18,10 @@ import numpy as np
 from qfp_quantum import grover_round, index_qubits
 from qfp_quantum.gates import GATES
 from qfp_quantum.noise import exact_distribution, uniform_noise
-from qfp_quantum.noise.emulator import NoisyRounds, max_iterations
+from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_iterations
 from qfp_quantum.noise.routing import lower_for_noise
 
-from .plots import pyplot
+from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
 
 TOLERANCE = 0.05
@@ -105,7 +105,7 @@ def run_case(case: dict) -> dict:
     aer = exact_distribution(circuit, noise, "qiskit")[: 2**n]
     t_aer = time.perf_counter() - t0
     t0 = time.perf_counter()
-    rounds = NoisyRounds(noise, case["n_values"], oracle=case["oracle"], values=values)
+    rounds = NoisyRounds(noise, case["n_values"], oracle=case["oracle"], values=values, unvalidated=True)
     emu = rounds.distributions(np.array(case["marked"]), k, threshold)[k]
     t_emu = time.perf_counter() - t0
     glob = _global_depolarizing(circuit, noise, n, case["marked"], k)
@@ -141,8 +141,16 @@ def markdown(rows: list[dict]) -> str:
             "|---|---:|---|---:|---:|---:|---:|\n")
     body = "".join(f"| {s['oracle']} | {s['n_values']} | {s['kind']} | {s['cases']} | {s['qubits']} | "
                    f"{s['worst_tv']:.3f} | {s['worst_tv_global']:.3f} |\n" for s in summary(rows))
-    worst = max(r["tv"] for r in rows)
-    return head + body + f"\nWorst over all {len(rows)} cases: {worst:.3f} (tolerance {TOLERANCE}).\n"
+    inside = [r for r in rows if r["n_values"] <= MAX_VALIDATED_VALUES]
+    beyond = [r for r in rows if r["n_values"] > MAX_VALIDATED_VALUES]
+    text = (f"\nWorst over the {len(inside)} cases with N <= {MAX_VALIDATED_VALUES}: "
+            f"{max(r['tv'] for r in inside):.3f} (tolerance {TOLERANCE}).")
+    if beyond:
+        text += (f" Spot checks beyond ({len(beyond)} cases, N = "
+                 f"{', '.join(str(n) for n in sorted({r['n_values'] for r in beyond}))}): worst "
+                 f"{max(r['tv'] for r in beyond):.3f}, so the emulator refuses N > {MAX_VALIDATED_VALUES} unless "
+                 "told `unvalidated=True`.")
+    return head + body + text + "\n"
 
 
 def plot(rows: list[dict], path: Path) -> Path:
@@ -155,10 +163,7 @@ def plot(rows: list[dict], path: Path) -> Path:
     ax.set_xlabel("TV vs Aer density matrix: global-depolarizing estimate")
     ax.set_ylabel("TV vs Aer density matrix: qfp noisy emulator")
     ax.legend()
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def write(rows: list[dict], out: Path, command: str) -> list[Path]:

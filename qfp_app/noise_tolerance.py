@@ -24,7 +24,7 @@ from qfp_quantum import minimum
 from qfp_quantum.mitigation import wilson
 from qfp_quantum.noise import uniform_noise
 
-from .plots import pyplot
+from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
 
 P2 = (1e-5, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
@@ -187,10 +187,7 @@ def plot(rows: list[dict], path: Path) -> Path:
     a1.axhline(TARGET, color="k", lw=0.8, ls="--")
     a2.set_ylabel("oracle calls per extract-min to its minimum")
     a2.legend(fontsize=6)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def write(rows: list[dict], out: Path, command: str, published: dict[str, float]) -> list[Path]:

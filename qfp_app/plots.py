@@ -14,6 +14,16 @@ from matplotlib.collections import LineCollection  # noqa: E402
 from qfp_graph import FlightMesh  # noqa: E402
 
 
+def save_figure(fig, path: str | Path, *, dpi: int = 120) -> Path:
+    """Lay out, write and close a figure; returns the path (its folder is created)."""
+    out = Path(path)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.tight_layout()
+    fig.savefig(out, dpi=dpi)
+    pyplot.close(fig)
+    return out
+
+
 def plot_mesh_png(mesh: FlightMesh, path: str | Path, *, paths: dict[str, np.ndarray] | None = None,
                   title: str | None = None) -> Path:
     """Lat/lon scatter of the nodes coloured by altitude (ft), edges faint, named paths drawn on top."""

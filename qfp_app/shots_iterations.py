@@ -6,7 +6,8 @@ included). Shots to see the marked index at least once with 99 % confidence: s_k
 ln(1 - p_k)). Wall time: s_k x (reset + the round's critical path on the modality, measurement
 included; gate, readout and reset times from the modality profiles). The iteration count k* that
 minimises it is reported per (N, p2, modality), with the ideal machine's k_opt = floor(pi/4 sqrt(N))
-beside it; k = 0 is classical random sampling.
+beside it; k = 0 is classical random sampling. N above the emulator's validated range (64) runs
+with ``unvalidated=True`` and is marked so in the table.
 """
 
 from __future__ import annotations
@@ -18,10 +19,10 @@ import numpy as np
 
 from qfp_quantum import grover_round, index_qubits
 from qfp_quantum.modalities import available_profiles, estimate, load_profile
-from qfp_quantum.noise.emulator import NoisyRounds, max_iterations
+from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_iterations
 
 from .noise_tolerance import IDEAL, noise_for
-from .plots import pyplot
+from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
 
 CONFIDENCE = 0.99
@@ -45,7 +46,8 @@ def success(n_values: int, level, marked: int) -> np.ndarray:
     if noise is None:
         theta = math.asin(math.sqrt(1 / 2**n))
         return np.array([math.sin((2 * k + 1) * theta) ** 2 for k in range(max_iterations(n) + 1)])
-    return NoisyRounds(noise, n_values).distributions([marked], max_iterations(n))[:, marked]
+    rounds = NoisyRounds(noise, n_values, unvalidated=n_values > MAX_VALIDATED_VALUES)
+    return rounds.distributions([marked], max_iterations(n))[:, marked]
 
 
 def round_times(n_values: int, marked: int, profile) -> np.ndarray:
@@ -105,10 +107,12 @@ def markdown(rows: list[dict]) -> str:
     for n_values, level in dict.fromkeys((r["n_values"], r["level"]) for r in b):
         cells = {r["profile"]: r for r in b if r["n_values"] == n_values and r["level"] == level}
         lv = level if level == IDEAL else f"{float(level):.0e}"
-        body += f"| {n_values} | {lv} | {cells[profiles[0]]['k_opt_ideal']} | " + " | ".join(
+        mark = "†" if n_values > MAX_VALIDATED_VALUES and level != IDEAL else ""
+        body += f"| {n_values}{mark} | {lv} | {cells[profiles[0]]['k_opt_ideal']} | " + " | ".join(
             f"{cells[p]['iterations']} · {cells[p]['shots_99']:.0f} · {_fmt_t(cells[p]['wall_s'])}" for p in profiles
         ) + " |\n"
-    return head + body
+    return head + body + (f"\n† N > {MAX_VALIDATED_VALUES}: beyond the noisy emulator's validated range "
+                          "(spot checks there miss Aer by up to 0.06 TV).\n")
 
 
 def findings(rows: list[dict]) -> list[str]:
@@ -120,8 +124,9 @@ def findings(rows: list[dict]) -> list[str]:
         fewer = [r for r in sel if r["level"] != IDEAL and r["iterations"] < r["k_opt_ideal"]]
         random = [r for r in sel if r["iterations"] == 0]
         out.append(f"{p}: k* is below the ideal k_opt in {len(fewer)} of {sum(r['level'] != IDEAL for r in sel)} "
-                   f"noisy cells; random sampling (k* = 0) wins in {len(random)}; the best speed-up over random "
-                   f"sampling is {max(r['speedup_vs_random'] for r in sel):.1f}x.")
+                   f"noisy cells; random sampling (k* = 0) is fastest in {len(random)} of {len(sel)} cells (ideal "
+                   f"included); the best speed-up over random sampling is "
+                   f"{max(r['speedup_vs_random'] for r in sel):.1f}x.")
     return out
 
 
@@ -141,10 +146,7 @@ def plot(rows: list[dict], path: Path, n_values: int | None = None) -> Path:
         ax.set_xlabel("Grover iterations k")
         ax.set_ylabel("wall time to 99 % (s)")
     axes[0][0].legend(fontsize=7)
-    fig.tight_layout()
-    fig.savefig(path, dpi=120)
-    plt.close(fig)
-    return path
+    return save_figure(fig, path)
 
 
 def write(rows: list[dict], out: Path, command: str) -> list[Path]:

@@ -70,7 +70,7 @@ def durr_hoyer_budget(n: int) -> int:
 @lru_cache(maxsize=32)
 def _marked_rounds(noise: NoiseModel, n_index: int) -> NoisyRounds:
     """The marked oracle's noisy rounds depend on the index width only: shared by every search."""
-    return NoisyRounds(noise, 2**n_index)
+    return NoisyRounds(noise, 2**n_index, unvalidated=True)  # the caller checked N itself
 
 
 class _Sampler:

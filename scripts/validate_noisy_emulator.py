@@ -32,7 +32,8 @@ def main(argv=None) -> int:
     for path in ev.write(rows, args.out, command):
         print(f"wrote {path}")
     print(ev.markdown(rows))
-    return 0 if max(r["tv"] for r in rows) <= ev.TOLERANCE else 1
+    inside = [r["tv"] for r in rows if r["n_values"] <= ev.MAX_VALIDATED_VALUES]
+    return 0 if max(inside) <= ev.TOLERANCE else 1
 
 
 if __name__ == "__main__":

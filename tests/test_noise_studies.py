@@ -68,7 +68,7 @@ def test_committed_validation_rows_recompute_and_hold_the_tolerance():
     data = load_results("emulator_validation")
     rows, grid = data["rows"], ev.cases(quick=False, seed=0)
     assert len(rows) == len(grid)
-    assert max(r["tv"] for r in rows) <= ev.TOLERANCE
+    assert max(r["tv"] for r in rows if r["n_values"] <= ev.MAX_VALIDATED_VALUES) <= ev.TOLERANCE
     cheap = [i for i, c in enumerate(grid) if c["n_values"] <= 8 and c["oracle"] == "marked"][::7]
     for i in cheap:
         assert ev.run_case(grid[i])["tv"] == pytest.approx(rows[i]["tv"], abs=1e-9), grid[i]

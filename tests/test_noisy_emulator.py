@@ -85,14 +85,18 @@ def rows(request):
 def test_the_emulator_refuses_what_it_was_not_validated_on():
     with pytest.raises(NoiseError, match="coupling map or native basis.*density-matrix backend"):
         NoisyRounds(noise_from_backend("fake_quito"), 16)
-    with pytest.raises(NoiseError, match=f"up to {MAX_NOISY_EMULATED_VALUES} values; 257 were given"):
-        NoisyRounds(uniform_noise(1e-4, 1e-3), MAX_NOISY_EMULATED_VALUES + 1)
+    with pytest.raises(NoiseError, match=f"at most {MAX_NOISY_EMULATED_VALUES} values.*257 were given"):
+        NoisyRounds(uniform_noise(1e-4, 1e-3), MAX_NOISY_EMULATED_VALUES + 1, unvalidated=True)
+    with pytest.raises(NoiseError, match=r"within 0.05 TV of Aer's density matrix up to 64 values; 65 were given.*"
+                                         r"unvalidated=True"):
+        NoisyRounds(uniform_noise(1e-4, 1e-3), 65)
+    assert NoisyRounds(uniform_noise(1e-4, 1e-3), 65, unvalidated=True).n == 7
     rounds = NoisyRounds(uniform_noise(1e-4, 1e-3), 16)
     with pytest.raises(NoiseError, match=r"k_max=5 iterations; the noisy emulator runs 0..4"):
         rounds.distributions([3], 5)
     with pytest.raises(NoiseError, match="pass values="):
         NoisyRounds(uniform_noise(1e-4, 1e-3), 16, oracle="comparator")
-    with pytest.raises(NoiseError, match="lowered block needs 5 qubits; noise model .* has 4"):
+    with pytest.raises(NoiseError, match=r"uses qubit\(s\) \[4\]; noise model .* has 4 qubits"):
         NoisyRounds(uniform_noise(1e-4, 1e-3, num_qubits=4), 32)
 
 
@@ -102,8 +106,8 @@ def test_noisy_minimum_errors():
         minimum(v, backend="cirq", noise=uniform_noise(0, 1e-3))
     with pytest.raises(QuantumError, match="noise must be a qfp_quantum.noise.NoiseModel.*got float"):
         minimum(v, noise=0.01)
-    with pytest.raises(NoiseError, match="up to 256 values"):
-        QuantumMinFinder(noise=uniform_noise(0, 1e-3)).find_min(np.arange(300.0))
+    with pytest.raises(NoiseError, match="up to 64 values; 100 were given"):
+        QuantumMinFinder(noise=uniform_noise(0, 1e-3)).find_min(np.arange(100.0))
 
 
 @settings(max_examples=20, deadline=None)

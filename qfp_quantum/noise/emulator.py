@@ -2,21 +2,25 @@
 circuit's structure and error rates, without simulating the lowered circuit.
 
 The round is a few logical blocks on the n index qubits: the H layer, then per iteration the oracle
-and the diffusion. Each block acts exactly on a density matrix of the index register alone (4^n
-entries; no ancillas). Its noise is one Pauli channel on the index register after it: every gate of
-the block's lowered circuit (qfp's clean-ancilla lowering into Clifford+T, the circuit Aer, Cirq and
-Braket run for an all-to-all model) is an error location, pushed through the rest of the block in
-the Pauli frame (:mod:`.pauli_frame`) and restricted to the index qubits (ancillas are taken back
-clean). The marked oracle's block channel is its multi-controlled Z's channel once per marked index,
-with the X gates that open its controls. Readout confusion is applied exactly at the end.
+and the diffusion (H layer, X layer, multi-controlled Z, X layer, H layer). Each block acts exactly
+on a density matrix of the index register alone (4^n entries; no ancillas). The layers of 1-qubit
+gates take their channels exactly (one 4 x 4 superoperator per qubit). The oracle's and the
+multi-controlled Z's noise is one channel after the block: every gate of the block's lowered circuit
+(qfp's clean-ancilla lowering into Clifford+T, the circuit Aer, Cirq and Braket run for an all-to-all
+model) is an error location, pushed through the rest of the block in the Pauli frame
+(:mod:`.pauli_frame`), the ancillas traced out at the block's end (taken back clean); the diagonal
+part composes to all orders, the off-diagonal part (coherent T-gate images, amplitude damping's drift
+to |0>) is kept to first order. The marked oracle's channel is its multi-controlled Z's once per
+marked index, with the X gates that open its controls. Readout confusion is applied exactly.
 
 A global-depolarizing estimate (fidelity = product of gate fidelities, the rest uniform) misses by
-up to 0.23 total variation on N <= 64 rounds, because most errors are local: they flip a bit or two
+up to 0.4 total variation on N <= 64 rounds, because most errors are local: they flip a bit or two
 of the outcome, or do nothing. This model was validated against Aer's density matrix of the same
 lowered circuit (``scripts/validate_noisy_emulator.py``; ``tests/test_noisy_emulator.py``). It
 refuses what it was not validated on: noise models with a coupling map or a native basis (their
-routed circuits differ from qfp's lowering: run them on a density-matrix backend) and rounds over
-more than :data:`MAX_NOISY_EMULATED_VALUES` values.
+routed circuits differ from qfp's lowering: run them on a density-matrix backend), more than
+:data:`MAX_VALIDATED_VALUES` values (up to :data:`MAX_NOISY_EMULATED_VALUES` with
+``unvalidated=True``) and more than :func:`max_iterations` iterations.
 """
 
 from __future__ import annotations
@@ -30,12 +34,15 @@ from ..gates import GATES
 from ..ir import Circuit, make_op
 from ..library import index_qubits, marked_phase_ops, marking_oracle, superposition_ops
 from ..quantize import quantize
-from .model import NoiseError, NoiseModel
+from .model import Channel, NoiseError, NoiseModel
 from .pauli_frame import block_errors
 from .routing import lower_for_noise
 
-#: Largest N the noisy emulator takes: validated against Aer's density matrix up to here (N = 256:
-#: 13 qubits after lowering); beyond, no density matrix can check it.
+#: Largest N the noisy emulator takes by default: within 0.05 TV of Aer's density matrix on every
+#: validation case up to here. Spot checks beyond (N = 128: up to 0.06 under T1 / T2 at the optimal
+#: iteration count) are not within it, so N in (64, 256] needs ``unvalidated=True``.
+MAX_VALIDATED_VALUES = 64
+#: Hard limit (N = 256: 13 qubits after lowering, the largest density matrix that can check it).
 MAX_NOISY_EMULATED_VALUES = 256
 
 # per-qubit Pauli transform, code c = 2x + z (0 I, 1 Z, 2 X, 3 Y): r_c = sum_ab P_c[b, a] rho[a, b]
@@ -44,15 +51,19 @@ _T = np.array([[p[b, a] for a in (0, 1) for b in (0, 1)] for p in _P], dtype=com
 _T_INV = np.array([[p[a, b] / 2 for p in _P] for a in (0, 1) for b in (0, 1)], dtype=complex)
 
 
-def check_emulable(noise: NoiseModel, n_values: int) -> None:
+def check_emulable(noise: NoiseModel, n_values: int, unvalidated: bool = False) -> None:
     if noise.coupling_map is not None or noise.basis is not None:
         raise NoiseError(f"the noisy emulator models all-to-all devices under qfp's lowering; {noise.name!r} has a "
                          "coupling map or native basis, so its rounds must be routed: run them on a density-matrix "
                          "backend (cirq-dm, qiskit-aer-dm, braket-dm)")
     if n_values > MAX_NOISY_EMULATED_VALUES:
-        raise NoiseError(f"the noisy emulator is validated against density matrices up to "
-                         f"{MAX_NOISY_EMULATED_VALUES} values; {n_values:,} were given (no density matrix can check "
-                         "it beyond, so it does not guess)")
+        raise NoiseError(f"the noisy emulator runs at most {MAX_NOISY_EMULATED_VALUES} values (the largest a density "
+                         f"matrix can check it at); {n_values:,} were given")
+    if n_values > MAX_VALIDATED_VALUES and not unvalidated:
+        raise NoiseError(f"the noisy emulator is within 0.05 TV of Aer's density matrix up to {MAX_VALIDATED_VALUES} "
+                         f"values; {n_values:,} were given, where spot checks miss by up to 0.06, so it does not guess "
+                         "(NoisyRounds(..., unvalidated=True) accepts up to "
+                         f"{MAX_NOISY_EMULATED_VALUES} for studies that say so)")
 
 
 def max_iterations(n_index: int) -> int:
@@ -117,12 +128,12 @@ def _ny(x: int, z: int) -> int:
 
 def _apply_coherent(rho: np.ndarray, terms, n: int) -> np.ndarray:
     """sum over terms of (G * rho) with rows XOR-ed by x and columns by x' (see _Frame.coherent)."""
-    if not terms:
-        return np.zeros_like(rho)
-    k = np.arange(2**n)
     out = np.zeros_like(rho)
     for x, x2, g in terms:
-        out += (g * rho)[np.ix_(k ^ x, k ^ x2)]
+        m = (g * rho).reshape((2,) * (2 * n))
+        # XOR of the row (column) index by x: reverse the axes of its set bits (qubit q = axis n-1-q)
+        axes = [n - 1 - q for q in range(n) if x >> q & 1] + [2 * n - 1 - q for q in range(n) if x2 >> q & 1]
+        out += (np.flip(m, axis=axes) if axes else m).reshape(rho.shape)
     return out
 
 
@@ -135,17 +146,48 @@ def _noisy(rho: np.ndarray, block, n: int) -> np.ndarray:
 
 def _apply_pauli_channel(rho: np.ndarray, lam: np.ndarray, n: int) -> np.ndarray:
     """rho -> sum_Q lambda(Q) r_Q P_Q / 2^n (rho: 2^n x 2^n, qubit q = bit q)."""
-    t = rho.reshape((2,) * (2 * n))
     inter = [a for k in range(n) for a in (k, n + k)]  # (row, column) bit pairs, qubit n-1 first
-    t = t.transpose(inter).reshape((4,) * n)
-    for mat in (_T, None, _T_INV):
-        if mat is None:
-            t = t * lam.reshape((4,) * n)
-            continue
-        for ax in range(n):
-            t = np.moveaxis(np.tensordot(mat, t, axes=(1, ax)), 0, ax)
-    back = np.argsort(inter)
-    return t.reshape((2,) * (2 * n)).transpose(back).reshape(2**n, 2**n)
+    t = np.ascontiguousarray(rho.reshape((2,) * (2 * n)).transpose(inter)).reshape(-1)
+    t = _per_axis(t, _T, n) * lam
+    t = _per_axis(t, _T_INV, n)
+    return t.reshape((2,) * (2 * n)).transpose(np.argsort(inter)).reshape(2**n, 2**n)
+
+
+def _per_axis(t: np.ndarray, mat, n: int) -> np.ndarray:
+    """A 4 x 4 matrix on every base-4 digit of the flat index of ``t`` (length 4^n); ``mat`` is one
+    matrix for all or a list, item k for digit k (digit k = qubit n-1-k)."""
+    for ax in range(n):
+        m = mat[ax] if isinstance(mat, list) else mat
+        t = np.matmul(m, t.reshape(4**ax, 4, 4 ** (n - ax - 1))).reshape(-1)
+    return t
+
+
+def _kraus(ch: Channel) -> list[np.ndarray]:
+    if ch.kind == "depolarizing":
+        return [math.sqrt(1 - ch.p) * _P[0]] + [math.sqrt(ch.p / 3) * _P[i] for i in (2, 3, 1)]
+    if ch.kind == "amplitude_damping":
+        return [np.diag([1.0, math.sqrt(1 - ch.p)]), np.array([[0.0, math.sqrt(ch.p)], [0.0, 0.0]])]
+    return [np.diag([1.0, math.sqrt(1 - ch.p)]), np.diag([0.0, math.sqrt(ch.p)])]
+
+
+def local_superops(noise: NoiseModel, ops, n: int) -> list[np.ndarray]:
+    """Exact noise of a layer of 1-qubit gates on the index qubits: per qubit q, the 4 x 4 superoperator
+    on vec(rho_q) (index 2a + b for rho[a, b]) of every channel after its gate, in order."""
+    sup = [np.eye(4, dtype=complex) for _ in range(n)]
+    for op in ops:
+        if len(op.qubits) != 1:
+            raise NoiseError(f"a local layer takes 1-qubit gates; {op.name} acts on {op.qubits}")
+        q = op.qubits[0]
+        for ch in noise.channels(op):
+            sup[q] = sum(np.kron(k, k.conj()) for k in _kraus(ch)) @ sup[q]
+    return sup[::-1]  # digit k of the interleaved index is qubit n-1-k
+
+
+def _apply_local(rho: np.ndarray, sups: list[np.ndarray], n: int) -> np.ndarray:
+    inter = [a for k in range(n) for a in (k, n + k)]
+    t = np.ascontiguousarray(rho.reshape((2,) * (2 * n)).transpose(inter)).reshape(-1)
+    t = _per_axis(t, sups, n)
+    return t.reshape((2,) * (2 * n)).transpose(np.argsort(inter)).reshape(2**n, 2**n)
 
 
 class NoisyRounds:
@@ -161,8 +203,8 @@ class NoisyRounds:
     cache_size = 4096
 
     def __init__(self, noise: NoiseModel, n_values: int, *, oracle: str = "marked", values=None,
-                 bits: int | None = None):
-        check_emulable(noise, n_values)
+                 bits: int | None = None, unvalidated: bool = False):
+        check_emulable(noise, n_values, unvalidated)
         if n_values < 2:
             raise NoiseError("noisy rounds need at least 2 values")
         self.noise, self.oracle, self.n_values = noise, oracle, n_values
@@ -174,8 +216,8 @@ class NoisyRounds:
             self._walsh = np.kron(self._walsh, GATES["H"].unitary())
         # blocks: an H layer, an X layer, the multi-controlled Z with every control 1 (oracle and
         # diffusion alike: diffusion = H X MCZ X H), and X on one qubit (the oracle's open controls)
-        self._h = self._block(superposition_ops(idx))
-        self._xs = self._block([make_op("X", q) for q in idx])
+        self._h = local_superops(noise, superposition_ops(idx), n)  # 1-qubit layers: exact, no frame
+        self._xs = local_superops(noise, [make_op("X", q) for q in idx], n)
         self._core = self._block(marked_phase_ops(idx, np.array([2**n - 1])))
         if oracle == "marked":
             self._x = [self._block([make_op("X", q)]) for q in idx]
@@ -238,15 +280,15 @@ class NoisyRounds:
         core = np.ones(d)
         core[-1] = -1.0
         core = np.outer(core, core)
-        rho = _noisy(w @ rho @ w, self._h, n)
+        rho = _apply_local(w @ rho @ w, self._h, n)
         rows = [self._readout(rho)]
         for _ in range(k_max):
             rho = _noisy(rho * phase, orc, n)
-            rho = _noisy(w @ rho @ w, self._h, n)  # the diffusion H X MCZ X H, block by block
-            rho = _noisy(rho[::-1, ::-1], self._xs, n)  # X on every qubit: index i -> 2^n - 1 - i
+            rho = _apply_local(w @ rho @ w, self._h, n)  # the diffusion H X MCZ X H, block by block
+            rho = _apply_local(rho[::-1, ::-1], self._xs, n)  # X on every qubit: index i -> 2^n - 1 - i
             rho = _noisy(rho * core, self._core, n)
-            rho = _noisy(rho[::-1, ::-1], self._xs, n)
-            rho = _noisy(w @ rho @ w, self._h, n)
+            rho = _apply_local(rho[::-1, ::-1], self._xs, n)
+            rho = _apply_local(w @ rho @ w, self._h, n)
             rows.append(self._readout(rho))
         out = np.array(rows)
         self._cache[key] = out

@@ -42,7 +42,7 @@ def test_noisy_round(benchmark, engine, n_values, noise):
     benchmark.group = f"noisy-round-N{n_values}"
     benchmark.extra_info.update(solver=engine, N=n_values, iterations=1, noise=noise.name)
     if engine == "emulator":
-        rounds = NoisyRounds(noise, n_values)  # block channels built once per (noise, n): outside the timing
+        rounds = NoisyRounds(noise, n_values, unvalidated=True)  # block channels built once per (noise, n): outside the timing
 
         def one_round():
             rounds._cache.clear()

@@ -130,7 +130,7 @@ def _check(values, backend, method, oracle, shots, noise=None):
             raise QuantumError(f"backend {backend!r} cannot take noise; noisy backends: "
                                f"{['emulator', *sorted(NOISY_BACKENDS)]}")
         if backend == "emulator":
-            check_emulable(noise, v.size)
+            check_emulable(noise, v.size, oracle=oracle)
     return v
 
 

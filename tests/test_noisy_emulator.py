@@ -94,8 +94,11 @@ def test_the_emulator_refuses_what_it_was_not_validated_on():
     rounds = NoisyRounds(uniform_noise(1e-4, 1e-3), 16)
     with pytest.raises(NoiseError, match=r"k_max=5 iterations; the noisy emulator runs 0..4"):
         rounds.distributions([3], 5)
+    with pytest.raises(NoiseError, match="comparator oracle is validated at N = 4 only.*8 values were given"):
+        minimum(np.arange(8.0), oracle="comparator", noise=uniform_noise(1e-4, 1e-3))
+    assert minimum(np.arange(4.0)[::-1], oracle="comparator", noise=uniform_noise(1e-4, 1e-3), seed=0).index == 3
     with pytest.raises(NoiseError, match="pass values="):
-        NoisyRounds(uniform_noise(1e-4, 1e-3), 16, oracle="comparator")
+        NoisyRounds(uniform_noise(1e-4, 1e-3), 4, oracle="comparator")
     with pytest.raises(NoiseError, match=r"uses qubit\(s\) \[4\]; noise model .* has 4 qubits"):
         NoisyRounds(uniform_noise(1e-4, 1e-3, num_qubits=4), 32)
 

@@ -42,6 +42,8 @@ from .routing import lower_for_noise
 #: validation case up to here. Spot checks beyond (N = 128: up to 0.06 under T1 / T2 at the optimal
 #: iteration count) are not within it, so N in (64, 256] needs ``unvalidated=True``.
 MAX_VALIDATED_VALUES = 64
+#: The comparator oracle's lowered round has 10 qubits already at N = 4, the one size validated.
+MAX_VALIDATED_COMPARATOR_VALUES = 4
 #: Hard limit (N = 256: 13 qubits after lowering, the largest density matrix that can check it).
 MAX_NOISY_EMULATED_VALUES = 256
 
@@ -51,7 +53,7 @@ _T = np.array([[p[b, a] for a in (0, 1) for b in (0, 1)] for p in _P], dtype=com
 _T_INV = np.array([[p[a, b] / 2 for p in _P] for a in (0, 1) for b in (0, 1)], dtype=complex)
 
 
-def check_emulable(noise: NoiseModel, n_values: int, unvalidated: bool = False) -> None:
+def check_emulable(noise: NoiseModel, n_values: int, unvalidated: bool = False, oracle: str = "marked") -> None:
     if noise.coupling_map is not None or noise.basis is not None:
         raise NoiseError(f"the noisy emulator models all-to-all devices under qfp's lowering; {noise.name!r} has a "
                          "coupling map or native basis, so its rounds must be routed: run them on a density-matrix "
@@ -59,6 +61,10 @@ def check_emulable(noise: NoiseModel, n_values: int, unvalidated: bool = False) 
     if n_values > MAX_NOISY_EMULATED_VALUES:
         raise NoiseError(f"the noisy emulator runs at most {MAX_NOISY_EMULATED_VALUES} values (the largest a density "
                          f"matrix can check it at); {n_values:,} were given")
+    if oracle == "comparator" and n_values > MAX_VALIDATED_COMPARATOR_VALUES and not unvalidated:
+        raise NoiseError(f"the noisy emulator's comparator oracle is validated at N = {MAX_VALIDATED_COMPARATOR_VALUES} "
+                         f"only (its lowered round outgrows Aer's density matrix beyond); {n_values:,} values were "
+                         "given: run the comparator on a density-matrix backend, or pass unvalidated=True")
     if n_values > MAX_VALIDATED_VALUES and not unvalidated:
         raise NoiseError(f"the noisy emulator is within 0.05 TV of Aer's density matrix up to {MAX_VALIDATED_VALUES} "
                          f"values; {n_values:,} were given, where spot checks miss by up to 0.06, so it does not guess "
@@ -204,7 +210,7 @@ class NoisyRounds:
 
     def __init__(self, noise: NoiseModel, n_values: int, *, oracle: str = "marked", values=None,
                  bits: int | None = None, unvalidated: bool = False):
-        check_emulable(noise, n_values, unvalidated)
+        check_emulable(noise, n_values, unvalidated, oracle)
         if n_values < 2:
             raise NoiseError("noisy rounds need at least 2 values")
         self.noise, self.oracle, self.n_values = noise, oracle, n_values

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from qfp_graph import PAPER_ROUTES
 
-from . import emulator_validation, noise_tolerance, quito, shots_iterations
+from . import emulator_validation, noise_tolerance, packing_study, quito, shots_iterations
 from .count_table import count_rows, markdown
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
@@ -29,6 +29,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "noise-tolerance": lambda: _from_results("noise_tolerance",
                                              lambda rows, d: noise_tolerance.markdown(rows, d["published_p2"])),
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
+    "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows)),
 }
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 

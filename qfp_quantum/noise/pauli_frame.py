@@ -1,12 +1,11 @@
-"""Pauli errors pushed through the rest of a circuit, in the Pauli frame, all at once.
+"""Errors pushed through the rest of a circuit in the Pauli frame, every location at once.
 
-Each noisy gate of a circuit is an error *location*: its channels (:meth:`NoiseModel.channels`) as
-Pauli terms (depolarizing exactly; amplitude damping by its Pauli twirl; phase damping exactly). A
-location's Paulis are conjugated through every later gate: a Clifford maps a Pauli to one Pauli; a
-non-Clifford (T, RZ) maps it to a superposition, replaced by its Pauli twirl (each output with weight
-|tr(Q U P U^dagger)| ^ 2 / 4^m). The result is, per location, a distribution over the Paulis that
-error equals at the circuit's end: the Pauli-twirled error channel of the noisy circuit, one
-independent factor per location.
+Each noisy gate's channels (:meth:`NoiseModel.channels`: depolarizing, amplitude and phase damping)
+are error *locations*, each written as E(rho) = sum_ab chi_ab P_a rho P_b^dagger over the Paulis of
+its qubits. Every P_a is conjugated through every later gate as a sum of Paulis with complex
+coefficients (a Clifford maps a Pauli to one Pauli; T maps X to (X + Y) / sqrt 2), so each location's
+error at the circuit's end is exact. :func:`block_errors` then traces out the ancillas (|0> in and
+out) and splits it into its Pauli-diagonal part and its off-diagonal (coherent) part.
 
 Paulis are bit masks over the circuit's qubits (bit q: x or z component on qubit q), at most 63 qubits.
 """
@@ -205,7 +204,7 @@ def block_errors(circuit: Circuit, noise: NoiseModel, index_qubits: int):
             if (p1, p2) == (q1, q2):
                 diag[(p1, p2)] = val.real
             elif abs(val) > 1e-15:
-                key = ((p1, p2), (q1, q2))
-                coherent[key] = coherent.get(key, 0.0) + val
+                pair = ((p1, p2), (q1, q2))
+                coherent[pair] = coherent.get(pair, 0.0) + val
         locations.append(diag)
     return locations, coherent

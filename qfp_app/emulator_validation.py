@@ -16,9 +16,10 @@ from pathlib import Path
 import numpy as np
 
 from qfp_quantum import grover_round, index_qubits
+from qfp_quantum.backends import success_probability
 from qfp_quantum.gates import GATES
 from qfp_quantum.noise import exact_distribution, uniform_noise
-from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_iterations
+from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_iterations, read_out
 from qfp_quantum.noise.routing import lower_for_noise
 
 from .plots import pyplot, save_figure
@@ -83,16 +84,10 @@ def _global_depolarizing(circuit, noise, n: int, marked, k: int) -> np.ndarray:
         if GATES[op.name].kind == "unitary":
             f *= 1.0 - noise.gate_noise(op).depolarizing
     size = 2**n
-    theta = math.asin(math.sqrt(len(marked) / size))
-    ps = math.sin((2 * k + 1) * theta) ** 2
+    ps = success_probability(n, len(marked), k)
     ideal = np.full(size, (1 - ps) / (size - len(marked)) if size > len(marked) else 0.0)
     ideal[list(marked)] = ps / len(marked)
-    p = (f * ideal + (1 - f) / size).reshape((2,) * n)
-    for q in range(n):
-        a, b = noise.readout(q)
-        ax = n - 1 - q
-        p = np.moveaxis(np.tensordot(p, np.array([[1 - a, a], [b, 1 - b]]), axes=([ax], [0])), -1, ax)
-    return p.reshape(-1)
+    return read_out(f * ideal + (1 - f) / size, noise)
 
 
 def run_case(case: dict) -> dict:

@@ -71,7 +71,9 @@ def test_committed_validation_rows_recompute_and_hold_the_tolerance():
     assert max(r["tv"] for r in rows if r["n_values"] <= ev.MAX_VALIDATED_VALUES) <= ev.TOLERANCE
     cheap = [i for i, c in enumerate(grid) if c["n_values"] <= 8 and c["oracle"] == "marked"][::7]
     for i in cheap:
-        assert ev.run_case(grid[i])["tv"] == pytest.approx(rows[i]["tv"], abs=1e-9), grid[i]
+        again = ev.run_case(grid[i])
+        for key in ("tv", "tv_global_depolarizing", "p_marked_aer", "p_marked_emulator"):
+            assert again[key] == pytest.approx(rows[i][key], abs=1e-9), (grid[i], key)
 
 
 def test_committed_noise_tolerance_cells_recompute():

@@ -118,8 +118,10 @@ def test_noisy_minimum_errors():
 def test_noisy_minimum_never_returns_a_value_above_its_start(n, seed, p2):
     """Noise only slows the search: every accepted index was checked classically against the threshold."""
     v = np.random.default_rng(seed).random(n)
-    res = minimum(v, noise=uniform_noise(p2 / 10, p2, p2), seed=seed)
-    assert res.value == v[res.index] and res.noise is not None
+    noise = uniform_noise(p2 / 10, p2, p2)
+    res = minimum(v, noise=noise, seed=seed)
+    assert res.index == res.history[-1] and res.value == v[res.index] <= v[res.history[0]]
+    assert res.noise == noise.name
     assert all(v[b] < v[a] for a, b in zip(res.history, res.history[1:]))
 
 

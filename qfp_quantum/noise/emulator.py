@@ -37,6 +37,7 @@ from ..quantize import quantize
 from .model import Channel, NoiseError, NoiseModel
 from .pauli_frame import block_errors
 from .routing import lower_for_noise
+from .to_sdks import confusion
 
 #: Largest N the noisy emulator takes by default: within 0.05 TV of Aer's density matrix on every
 #: validation case up to here. Spot checks beyond (N = 128: up to 0.06 under T1 / T2 at the optimal
@@ -235,7 +236,6 @@ class NoisyRounds:
             self._cmp: dict[int, tuple[np.ndarray, float]] = {}
         else:
             raise NoiseError(f"unknown oracle style {oracle!r}; allowed: ('marked', 'comparator')")
-        self._confusion = [np.array([[1 - a, a], [b, 1 - b]]) for a, b in (noise.readout(q) for q in idx)]
         self._cache: OrderedDict = OrderedDict()
 
     def _block(self, ops, num_qubits: int | None = None) -> tuple[np.ndarray, list]:
@@ -303,9 +303,15 @@ class NoisyRounds:
         return out
 
     def _readout(self, rho: np.ndarray) -> np.ndarray:
-        p = np.clip(np.real(np.diagonal(rho)), 0.0, None).reshape((2,) * self.n)
-        for q, c in enumerate(self._confusion):
-            ax = self.n - 1 - q
-            p = np.moveaxis(np.tensordot(p, c, axes=([ax], [0])), -1, ax)
-        p = p.reshape(-1)
+        p = read_out(np.clip(np.real(np.diagonal(rho)), 0.0, None), self.noise)
         return p / p.sum()
+
+
+def read_out(probs: np.ndarray, noise: NoiseModel) -> np.ndarray:
+    """P(read i) from P(index i) over n qubits (qubit q = bit q of i), each qubit's readout confusion."""
+    n = int(probs.size).bit_length() - 1
+    p = np.asarray(probs, dtype=float).reshape((2,) * n)
+    for q in range(n):
+        ax = n - 1 - q
+        p = np.moveaxis(np.tensordot(p, confusion(noise, q), axes=([ax], [0])), -1, ax)
+    return p.reshape(-1)

@@ -5,6 +5,14 @@ synthesizes the multi-controlled gates without ancillas), routed onto each fake 
 calibration model, the exact most disjoint copies of the routed footprint, with and without a one-qubit
 idle border, and the greedy lower bound beside it. Osprey (433) is qfp's heavy-hex reconstruction;
 its footprints are the ones routed on Eagle (the same local lattice). Copies = shots per device cycle.
+
+Packed execution (:func:`packed_execution`): each chosen copy routed onto its own qubits and run under
+the device's calibration noise (Aer's density matrix). The noise model has no crosstalk, so copies in
+one circuit are independent and each copy's distribution is the one it has alone (a test runs two
+copies in one circuit to check): the per-copy P(marked) differs only by the qubits' calibration.
+Crosstalk between simultaneously driven neighbours, which this does not model, is what the
+multi-programming literature measures (Das, Tannu, Nair, Qureshi, "A Case for Multi-Programming
+Quantum Computers", MICRO 2019, doi:10.1145/3352460.3358287: up to 2x throughput on IBM-Q16).
 """
 
 from __future__ import annotations
@@ -14,7 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from qfp_quantum import grover_round
-from qfp_quantum.noise import noise_from_backend, route
+from qfp_quantum.backends import success_probability
+from qfp_quantum.noise import exact_distribution, noise_from_backend, route
+from qfp_quantum.noise.routing import restrict
 from qfp_quantum.packing import device_graph, footprint, greedy_copies, heavy_hex_layout, max_copies
 
 from .plots import pyplot, save_figure
@@ -49,6 +59,38 @@ def study(sizes=SIZES, devices=None, progress=None) -> list[dict]:
                 if progress:
                     progress()
     return rows
+
+
+def marked_round(n_values: int = 16):
+    v = np.ones(n_values)
+    v[3] = 0.0
+    return grover_round(v, 0.5, 1), 3
+
+
+def copy_on(backend: str, qubits) -> object:
+    """The marked round routed inside ``qubits`` of the device (the model restricted to them)."""
+    circuit, _ = marked_round()
+    return route(circuit, restrict(noise_from_backend(backend), tuple(qubits)), seed=0)
+
+
+def packed_execution(backend: str) -> dict:
+    """Per-copy P(marked) of the 4-qubit round in every copy of the exact packing, under calibration noise,
+    against the best copy alone: successful shots per device cycle and the throughput gain."""
+    device = device_graph(backend)
+    chosen = max_copies(device, routed_footprint(16, backend)).placements
+    _, marked = marked_round()
+    p = [float(exact_distribution(r.circuit, r.noise, "qiskit")[marked]) for r in (copy_on(backend, q) for q in chosen)]
+    return {"backend": backend, "copies": len(p), "p_marked": p, "p_best": max(p), "p_mean": float(np.mean(p)),
+            "p_worst": min(p), "successes_per_cycle": float(sum(p)), "gain_vs_best_alone": float(sum(p) / max(p))}
+
+
+def packed_markdown(packed: list[dict]) -> str:
+    ideal = success_probability(4, 1, 1)
+    head = (f"| device | copies | P(marked) per copy (ideal {ideal:.3f}): best / mean / worst | successful shots per "
+            "cycle | gain over the best copy alone |\n|---|---:|---|---:|---:|\n")
+    return head + "".join(f"| {d['backend']} | {d['copies']} | {d['p_best']:.3f} / {d['p_mean']:.3f} / "
+                          f"{d['p_worst']:.3f} | {d['successes_per_cycle']:.2f} | {d['gain_vs_best_alone']:.1f}x |\n"
+                          for d in packed)
 
 
 def markdown(rows: list[dict]) -> str:
@@ -86,9 +128,10 @@ def plot(rows: list[dict], path: Path) -> Path:
     return save_figure(fig, path)
 
 
-def write(rows: list[dict], out: Path, command: str) -> list[Path]:
+def write(rows: list[dict], out: Path, command: str, packed: list[dict] | None = None) -> list[Path]:
     out.mkdir(parents=True, exist_ok=True)
     flat = [{k: v for k, v in r.items() if k != "chosen"} for r in rows]
     return [write_csv(flat, out / "packing.csv"),
-            write_json({"command": command, "provenance": provenance(), "rows": rows}, out / "packing.json"),
+            write_json({"command": command, "provenance": provenance(), "rows": rows, "packed": packed or []},
+                       out / "packing.json"),
             plot(rows, out / "packing.png")]

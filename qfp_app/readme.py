@@ -29,7 +29,8 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "noise-tolerance": lambda: _from_results("noise_tolerance",
                                              lambda rows, d: noise_tolerance.markdown(rows, d["published_p2"])),
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
-    "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows)),
+    "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
+                                     + packing_study.packed_markdown(d["packed"])),
 }
 RESULTS = Path(__file__).resolve().parents[1] / "results"
 

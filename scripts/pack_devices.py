@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """Copies of the 4-, 5- and 8-qubit Grover circuits that fit on Eagle, Heron and an Osprey-size
-heavy-hex at once, exactly (VF2 placements + milp set packing), with and without an idle gap.
+heavy-hex at once, exactly (VF2 placements + milp set packing), with and without an idle gap, and
+the 4-qubit copies run under each device's calibration noise.
 
 Writes packing.{csv,json,png} under --out (default results/) and prints the README table.
 --quick: Eagle and N = 16 only.
@@ -28,10 +29,13 @@ def main(argv=None) -> int:
     with Progress() as bar:
         task = bar.add_task("packing", total=len(sizes) * len(devices) * 2)
         rows = ps.study(sizes, devices, progress=lambda: bar.advance(task))
+    packed = [ps.packed_execution(b) for b in ([] if args.quick else [b for b in ps.DEVICES.values() if b])]
     command = "scripts/pack_devices.py" + (" --quick" if args.quick else "")
-    for path in ps.write(rows, args.out, command):
+    for path in ps.write(rows, args.out, command, packed):
         print(f"wrote {path}")
     print(ps.markdown(rows))
+    if packed:
+        print(ps.packed_markdown(packed))
     return 0
 
 

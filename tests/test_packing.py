@@ -109,3 +109,31 @@ def test_readme_packing_table_is_the_committed_run_and_its_eagle_rows_recompute(
     again = ps.study((16,), [stored[0]["device"]])
     assert [(r["copies"], r["greedy_copies"], r["placements"], r["gap"]) for r in again] == \
         [(r["copies"], r["greedy_copies"], r["placements"], r["gap"]) for r in stored]
+    packed = next(d for d in load_results("packing")["packed"] if d["backend"] == "fake_sherbrooke")
+    now = ps.packed_execution("fake_sherbrooke")
+    assert now["copies"] == packed["copies"] and np.allclose(now["p_marked"], packed["p_marked"], atol=1e-9)
+    from qfp_quantum.backends import success_probability
+
+    assert now["p_best"] < success_probability(4, 1, 1) and now["gain_vs_best_alone"] > 1
+
+
+def test_copies_in_one_circuit_are_independent_under_the_calibration_model():
+    """No crosstalk in the model: two copies run together give each copy's distribution alone."""
+    from qfp_app import packing_study as ps
+    from qfp_quantum.ir import Circuit
+    from qfp_quantum.noise import exact_distribution, noise_from_backend
+    from qfp_quantum.noise.routing import restrict
+
+    eagle = device_graph("fake_sherbrooke")
+    a, b = max_copies(eagle, ps.routed_footprint(16, "fake_sherbrooke")).placements[:2]
+    ra, rb = ps.copy_on("fake_sherbrooke", a), ps.copy_on("fake_sherbrooke", b)
+    pa, pb = (exact_distribution(r.circuit, r.noise, "qiskit") for r in (ra, rb))
+    k = ra.circuit.num_qubits  # copy B after copy A: qubits shifted by k, its 4 index bits to clbits 4..7
+    both_ops = ra.circuit.ops + tuple(make_op(op.name, [q + k for q in op.targets], params=op.params,
+                                              clbit=None if op.clbit is None else op.clbit + 4) for op in rb.circuit.ops)
+    both_ops = tuple(op for op in both_ops if op.clbit is None) + tuple(op for op in both_ops if op.clbit is not None)
+    both = Circuit(k + rb.circuit.num_qubits, both_ops, (), 8)  # both bodies, then every measurement
+    joint = exact_distribution(both, restrict(noise_from_backend("fake_sherbrooke"),
+                                              tuple(a[q] for q in ra.physical) + tuple(b[q] for q in rb.physical)),
+                               "qiskit").reshape(16, 16)  # outcome = copy A's 4 bits + copy B's << 4
+    assert np.allclose(joint.sum(axis=1), pb[:16], atol=1e-9) and np.allclose(joint.sum(axis=0), pa[:16], atol=1e-9)

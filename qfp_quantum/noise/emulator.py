@@ -153,10 +153,14 @@ def _noisy(rho: np.ndarray, block, n: int) -> np.ndarray:
 
 def _apply_pauli_channel(rho: np.ndarray, lam: np.ndarray, n: int) -> np.ndarray:
     """rho -> sum_Q lambda(Q) r_Q P_Q / 2^n (rho: 2^n x 2^n, qubit q = bit q)."""
-    inter = [a for k in range(n) for a in (k, n + k)]  # (row, column) bit pairs, qubit n-1 first
-    t = np.ascontiguousarray(rho.reshape((2,) * (2 * n)).transpose(inter)).reshape(-1)
-    t = _per_axis(t, _T, n) * lam
-    t = _per_axis(t, _T_INV, n)
+    return _on_qubit_pairs(rho, n, lambda t: _per_axis(_per_axis(t, _T, n) * lam, _T_INV, n))
+
+
+def _on_qubit_pairs(rho: np.ndarray, n: int, f) -> np.ndarray:
+    """``f`` applied to rho flattened with each qubit's (row bit, column bit) as one base-4 digit (qubit n-1
+    first), and the result put back in rho's layout."""
+    inter = [a for k in range(n) for a in (k, n + k)]
+    t = f(np.ascontiguousarray(rho.reshape((2,) * (2 * n)).transpose(inter)).reshape(-1))
     return t.reshape((2,) * (2 * n)).transpose(np.argsort(inter)).reshape(2**n, 2**n)
 
 
@@ -191,10 +195,8 @@ def local_superops(noise: NoiseModel, ops, n: int) -> list[np.ndarray]:
 
 
 def _apply_local(rho: np.ndarray, sups: list[np.ndarray], n: int) -> np.ndarray:
-    inter = [a for k in range(n) for a in (k, n + k)]
-    t = np.ascontiguousarray(rho.reshape((2,) * (2 * n)).transpose(inter)).reshape(-1)
-    t = _per_axis(t, sups, n)
-    return t.reshape((2,) * (2 * n)).transpose(np.argsort(inter)).reshape(2**n, 2**n)
+    """Each qubit's 4 x 4 superoperator (:func:`local_superops`) on rho."""
+    return _on_qubit_pairs(rho, n, lambda t: _per_axis(t, sups, n))
 
 
 class NoisyRounds:

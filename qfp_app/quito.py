@@ -42,16 +42,22 @@ def _aer_device(routed, shots: int, seed: int) -> tuple[dict[int, int], int]:
     return {int(k.replace(" ", ""), 2): v for k, v in counts.items()}, shots
 
 
+def quito_rounds(iterations=(1, 2, 3), marked: int = 6) -> list[Circuit]:
+    """The experiment's circuits: N = 16 with index ``marked`` the only value under the threshold,
+    one Grover round per iteration count."""
+    values = np.ones(16)
+    values[marked] = 0.0
+    return [grover_round(values, 0.5, k) for k in iterations]
+
+
 def run_quito(iterations=(1, 2, 3), *, marked: int = 6, shots: int = 4000, seed: int = 0, bootstrap: int = 100,
               progress=None) -> list[dict]:
     """One row per (iterations, setup): exact P(marked) per SDK, the sampled estimate and its 95 %
     interval, shots, CX count and depth of the circuit run, and how it was routed."""
     noise = noise_from_backend(BACKEND)
-    values = np.ones(16)
-    values[marked] = 0.0
     rows = []
-    for k in iterations:
-        routed = route(grover_round(values, 0.5, k), noise, seed=seed)
+    for k, circuit in zip(iterations, quito_rounds(iterations, marked)):
+        routed = route(circuit, noise, seed=seed)
         circuits = {"ideal": routed.circuit, "noisy": routed.circuit, "readout-mitigated": routed.circuit,
                     "dynamical-decoupling": mit.dynamical_decoupling(routed, BACKEND)}
         for setup in SETUPS:

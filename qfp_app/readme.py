@@ -11,7 +11,14 @@ from pathlib import Path
 
 from qfp_graph import PAPER_ROUTES
 
-from . import emulator_validation, noise_tolerance, packing_study, quito, shots_iterations
+from . import (
+    emulator_validation,
+    noise_tolerance,
+    packing_study,
+    quito,
+    quito_device,
+    shots_iterations,
+)
 from .count_table import count_rows, markdown
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
@@ -23,6 +30,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "paper-routes": lambda: routes_markdown(paper_route_rows(seed=0)),
     "t-cnot": lambda: markdown(count_rows(levels=(3,))),
     "table3": lambda: table3_markdown(run_routes(PAPER_ROUTES, seed=0)),
+    "braket-cost": lambda: quito_device.braket_cost_markdown(quito_device.braket_cost_rows()),
     "quito": lambda: _quito(quito.run_quito((1, 2, 3), shots=4000, seed=0, bootstrap=100)),
     # from the committed full runs (minutes to hours): the tests recompute cells of each and compare
     "noisy-emulator": lambda: _from_results("emulator_validation", lambda rows, d: emulator_validation.markdown(rows)),

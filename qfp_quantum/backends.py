@@ -5,11 +5,12 @@ outcome reads the measured classical bits as an integer (classical bit k = bit k
 round that is the measured index).
 
 Backends: ``cirq`` (state vector), ``cirq-dm`` (density matrix), ``qsim``, ``qiskit-aer``
-(state vector), ``qiskit-aer-dm``, ``braket-sv``, ``braket-dm`` (Braket's local simulators) and
-``emulator``: for a Grover round with M of the 2^n indices marked and k iterations it samples a
-marked index with probability sin^2((2k+1) theta), sin theta = sqrt(M / 2^n), uniformly within the
-marked and the unmarked class (padding included), which is the ideal circuit's distribution,
-without building or simulating it.
+(state vector), ``qiskit-aer-dm``, ``braket-sv``, ``braket-dm`` (Braket's local simulators),
+``ibm:<backend>`` and ``braket:<ARN | local:NAME>`` (real devices, or the vendors' local testing
+modes, through :mod:`qfp_quantum.devices`), and ``emulator``: for a Grover round with M of the 2^n
+indices marked and k iterations it samples a marked index with probability sin^2((2k+1) theta),
+sin theta = sqrt(M / 2^n), uniformly within the marked and the unmarked class (padding included),
+which is the ideal circuit's distribution, without building or simulating it.
 """
 
 from __future__ import annotations
@@ -21,6 +22,7 @@ from functools import lru_cache
 
 import numpy as np
 
+from .devices import is_device_backend, run_on_device
 from .emit import emit
 from .errors import CapacityError, QuantumError
 from .extras import require
@@ -28,6 +30,29 @@ from .gates import GATES
 from .ir import Circuit
 from .limits import check_shots
 from .noise import NoiseModel, exact_distribution
+
+
+def gpu_available(backend: str) -> bool:
+    """Whether ``backend``'s GPU build is installed and sees a GPU (Aer: ``available_devices()``;
+    qsim: ``qsimcirq.qsim_gpu``)."""
+    if backend not in GPU_BACKENDS:
+        return False
+    if backend == "qsim":
+        return require("qsimcirq", "qsim").qsim_gpu is not None
+    return "GPU" in require("qiskit_aer", "Aer").AerSimulator().available_devices()
+
+
+def check_device(backend: str, device: str) -> str:
+    """``device`` ("CPU" or "GPU") if ``backend`` can run on it, else a QuantumError saying why not."""
+    if device not in DEVICES:
+        raise QuantumError(f"device {device!r}; allowed: {DEVICES}")
+    if device == "GPU":
+        if backend not in GPU_BACKENDS:
+            raise QuantumError(f"backend {backend!r} has no GPU build; GPU-capable backends: {sorted(GPU_BACKENDS)}")
+        if not gpu_available(backend):
+            raise QuantumError(f"no GPU present for {backend!r}: {GPU_BACKENDS[backend]} is not installed or sees no "
+                               "GPU on this machine; run with device='CPU'")
+    return device
 
 BACKENDS = ("emulator", "cirq", "cirq-dm", "qsim", "qiskit-aer", "qiskit-aer-dm", "braket-sv", "braket-dm")
 DENSITY_MATRIX = {"cirq-dm", "qiskit-aer-dm", "braket-dm"}
@@ -37,6 +62,9 @@ NOISY_BACKENDS = {"cirq-dm": "cirq", "qiskit-aer-dm": "qiskit", "braket-dm": "br
 NEEDS = {"cirq": "cirq", "cirq-dm": "cirq", "qsim": "qsimcirq", "qiskit-aer": "qiskit_aer", "qiskit-aer-dm": "qiskit_aer",
          "braket-sv": "braket.devices", "braket-dm": "braket.devices"}
 MAX_DM_QUBITS = 12
+#: backends with a GPU build -> how to tell it is installed
+GPU_BACKENDS = {"qiskit-aer": "qiskit-aer-gpu", "qiskit-aer-dm": "qiskit-aer-gpu", "qsim": "qsimcirq built with CUDA"}
+DEVICES = ("CPU", "GPU")
 
 
 def _memory_bytes() -> int:
@@ -61,14 +89,23 @@ def check_capacity(num_qubits: int, backend: str) -> None:
 
 
 def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed: int | None = None,
-        noise: NoiseModel | None = None) -> dict[int, int]:
+        noise: NoiseModel | None = None, device: str = "CPU", confirm: bool = False) -> dict[int, int]:
     """Counts per measured outcome (int), summing to ``shots``. ``noise``: a
     :class:`~qfp_quantum.noise.NoiseModel` for the density-matrix backends (NOISY_BACKENDS); the
     circuit must already be in the model's gates and on its coupling map (``qfp_quantum.noise.route``).
-    The shots are drawn, seeded, from that SDK's exact noisy distribution, readout error included."""
+    The shots are drawn, seeded, from that SDK's exact noisy distribution, readout error included.
+    ``device="GPU"``: a GPU build of the simulator (GPU_BACKENDS). ``ibm:...`` / ``braket:...``
+    submit and wait (a job record is kept); a real device needs ``confirm=True``."""
+    if is_device_backend(backend):
+        if noise is not None or device != "CPU":
+            raise QuantumError(f"{backend} is a device: it brings its own noise and hardware (noise= and device= are "
+                               "for simulators)")
+        return run_on_device(circuit, backend, shots=check_shots(shots), seed=seed, confirm=confirm)
     if backend not in BACKENDS:
-        raise QuantumError(f"unknown backend {backend!r}; allowed: {BACKENDS}")
+        raise QuantumError(f"unknown backend {backend!r}; allowed: {BACKENDS}, 'ibm:NAME', 'braket:ARN' or "
+                           "'braket:local:NAME'")
     shots = check_shots(shots)
+    check_device(backend, device)
     if not circuit.measured_clbits:
         raise QuantumError("circuit measures nothing; build it with measure=True")
     check_capacity(circuit.num_qubits, backend)
@@ -77,7 +114,7 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
     if backend != "emulator":
         require(NEEDS[backend], f"backend {backend!r}")
     if noise is not None:
-        probs = exact_distribution(circuit, noise, NOISY_BACKENDS[backend])
+        probs = exact_distribution(circuit, noise, NOISY_BACKENDS[backend], device=device)
         draws = np.random.default_rng(seed).multinomial(shots, probs / probs.sum())
         return {int(i): int(draws[i]) for i in np.flatnonzero(draws)}
     if backend == "emulator":
@@ -87,7 +124,7 @@ def run(circuit: Circuit, *, backend: str = "emulator", shots: int = 1024, seed:
         return emulate_counts(m["n_qubits_index"], m["marked_indices"], m["iterations"], shots,
                               np.random.default_rng(seed))
     return {"cirq": _cirq, "cirq-dm": _cirq, "qsim": _cirq, "qiskit-aer": _aer, "qiskit-aer-dm": _aer,
-            "braket-sv": _braket, "braket-dm": _braket}[backend](circuit, backend, int(shots), seed)
+            "braket-sv": _braket, "braket-dm": _braket}[backend](circuit, backend, int(shots), seed, device)
 
 
 def success_probability(n_index_qubits: int, marked: int, iterations: int) -> float:
@@ -114,14 +151,14 @@ def emulate_counts(n_index_qubits: int, marked_indices, iterations: int, shots: 
     return dict(out)
 
 
-def _cirq(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
+def _cirq(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") -> dict[int, int]:
     import cirq
 
     c = emit(circuit, "cirq")
     if backend == "qsim":
         import qsimcirq
 
-        sim = qsimcirq.QSimSimulator(seed=seed)
+        sim = qsimcirq.QSimSimulator(qsimcirq.QSimOptions(use_gpu=device == "GPU"), seed=seed)
     elif backend == "cirq-dm":
         sim = cirq.DensityMatrixSimulator(seed=seed)
     else:
@@ -133,13 +170,13 @@ def _cirq(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
     return dict(Counter((cols.astype(np.int64) @ weights).tolist()))
 
 
-def _aer(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
+def _aer(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") -> dict[int, int]:
     from qiskit_aer import AerSimulator
 
     from .emit.to_qiskit import to_qiskit
 
     sim = AerSimulator(method="density_matrix" if backend == "qiskit-aer-dm" else "statevector",
-                       seed_simulator=seed)
+                       seed_simulator=seed, device=device)
     qc = to_qiskit(circuit, simulator_native=True)  # every gate native to Aer's state vector
     if backend == "qiskit-aer-dm":  # Aer's density-matrix method has no mcx: let transpile expand it
         from qiskit import transpile
@@ -157,7 +194,7 @@ def _braket_device(name: str):
     return LocalSimulator(name)
 
 
-def _braket(circuit: Circuit, backend: str, shots: int, seed) -> dict[int, int]:
+def _braket(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") -> dict[int, int]:
     """Braket's local simulators take no seed, so qfp asks them for the exact outcome
     probabilities of the measured qubits (shots=0, Probability result type) and samples the
     shots from those with the seeded generator: reproducible, and the same distribution."""

@@ -7,6 +7,17 @@ import pytest
 from qfp_graph import PAPER_ROUTES
 
 
+@pytest.fixture(scope="session", autouse=True)
+def jobs_dir(tmp_path_factory):
+    """Device job records of every test (the README's examples included) go to a temporary folder,
+    never to ~/.qfp/jobs."""
+    mp = pytest.MonkeyPatch()
+    path = tmp_path_factory.mktemp("qfp-jobs")
+    mp.setenv("QFP_JOBS_DIR", str(path))
+    yield path
+    mp.undo()
+
+
 @pytest.fixture(scope="session")
 def paper_meshes():
     """{route name: FlightMesh} for the paper's nine routes (p = 5, its midpoints, seed 0)."""

@@ -166,8 +166,9 @@ def braket_noisy_circuit(circuit: Circuit, noise: NoiseModel):
     return bc
 
 
-def exact_distribution(circuit: Circuit, noise: NoiseModel, sdk: str) -> np.ndarray:
-    """P(outcome) over the measured clbits under ``noise``, from ``sdk``'s density-matrix simulator."""
+def exact_distribution(circuit: Circuit, noise: NoiseModel, sdk: str, *, device: str = "CPU") -> np.ndarray:
+    """P(outcome) over the measured clbits under ``noise``, from ``sdk``'s density-matrix simulator
+    (``device="GPU"``: Aer's GPU build, for ``sdk="qiskit"``)."""
     body, meas = _measurements(circuit)
     qubits = [op.targets[0] for op in meas]
     if sdk == "qiskit":
@@ -176,7 +177,7 @@ def exact_distribution(circuit: Circuit, noise: NoiseModel, sdk: str) -> np.ndar
 
         qc = emit(body, "qiskit")
         qc.save_probabilities(qubits=list(reversed(qubits)))  # Qiskit: first listed = least significant
-        sim = AerSimulator(method="density_matrix", noise_model=aer_noise_model(body, noise))
+        sim = AerSimulator(method="density_matrix", noise_model=aer_noise_model(body, noise), device=device)
         probs = np.asarray(sim.run(qc).result().data()["probabilities"], dtype=float)
     elif sdk == "cirq":
         cirq = require("cirq", "Cirq's density matrix")

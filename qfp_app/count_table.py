@@ -20,6 +20,13 @@ from qfp_quantum import (
 from .records import write_csv, write_json
 
 QFP_STRATEGIES = ("logical-and", "clean-ancilla")
+#: the table's oracle rows -> grover_round keywords (the comparator's constructions, qfp_quantum.library)
+VARIANTS = {
+    "marked": {"oracle": "marked"},
+    "comparator": {"oracle": "comparator"},  # chain comparator, unitary QROM uncompute: runs on every SDK
+    "comparator-measured": {"oracle": "comparator", "uncompute": "measure"},
+    "comparator-textbook": {"oracle": "comparator", "comparator": "textbook"},  # the construction before issue 15
+}
 
 
 def _row(framework: str, g, seconds: float | None = None) -> dict:
@@ -41,15 +48,16 @@ def round_counts(c: Circuit, *, levels=(0, 1, 2, 3), seed: int = 0, sdks: bool =
     return rows
 
 
-def count_rows(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), levels=(0, 1, 2, 3),
+def count_rows(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=tuple(VARIANTS), levels=(0, 1, 2, 3),
                seed: int = 0, progress=None) -> list[dict]:
-    """One Grover round (1 iteration, a quarter of the indices marked) per N and oracle style."""
+    """One Grover round (1 iteration, a quarter of the indices marked) per N and oracle variant (VARIANTS)."""
     rng = np.random.default_rng(seed)
     rows = []
     for n in sizes:
+        # distinct values (b = min bits): one draw for the marked oracle, one that every comparator variant shares
+        drawn = {"marked": rng.permutation(n).astype(float), "comparator": rng.permutation(n).astype(float)}
         for oracle in oracles:
-            v = rng.permutation(n).astype(float)  # distinct values: b = min bits
-            c = grover_round(v, float(n // 4), 1, oracle=oracle)
+            c = grover_round(drawn[VARIANTS[oracle]["oracle"]], float(n // 4), 1, **VARIANTS[oracle])
             rows += [{"N": n, "oracle": oracle, "marked": n // 4, **r} for r in round_counts(c, levels=levels, seed=seed)]
             if progress:
                 progress()
@@ -65,7 +73,7 @@ def markdown(rows: list[dict]) -> str:
     lines = ["| N | oracle | qfp T | qfp CX | Qiskit O3 T | Qiskit O3 CX | Qiskit T / qfp T |", "|---|---|---|---|---|---|---|"]
     pick = {(r["N"], r["oracle"], r["framework"]): r for r in rows}
     for n in sorted({r["N"] for r in rows}):
-        for o in ("marked", "comparator"):
+        for o in VARIANTS:
             a, b = pick.get((n, o, "qfp:logical-and")), pick.get((n, o, "qiskit:O3"))
             if a and b:
                 ratio = b["t_count"] / a["t_count"] if a["t_count"] else float("inf")

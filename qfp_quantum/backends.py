@@ -183,8 +183,13 @@ def _aer(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") 
 
         qc = transpile(qc, sim, optimization_level=0)
     counts = sim.run(qc, shots=shots).result().get_counts()
-    # Qiskit's keys are bit strings with classical bit 0 on the right.
-    return {int(k.replace(" ", ""), 2): int(v) for k, v in counts.items()}
+    # Qiskit's keys are bit strings with classical bit 0 on the right, every classical bit included: keep the
+    # outputs (bits that feed forward, as a measured uncompute's, are not).
+    mask = sum(1 << b for b in circuit.measured_clbits)
+    out: Counter = Counter()
+    for k, v in counts.items():
+        out[int(k.replace(" ", ""), 2) & mask] += int(v)
+    return dict(out)
 
 
 @lru_cache(maxsize=2)

@@ -152,7 +152,10 @@ class Circuit:
 
     @property
     def measured_clbits(self) -> tuple[int, ...]:
-        return tuple(op.clbit for op in self.ops if GATES[op.name].kind == "measure")
+        """The circuit's output bits: classical bits a measurement writes and no op is conditioned on
+        (mid-circuit measurements consumed by feed-forward, as in a measured uncompute, are not outputs)."""
+        read = {op.condition for op in self.ops if op.condition is not None}
+        return tuple(op.clbit for op in self.ops if GATES[op.name].kind == "measure" and op.clbit not in read)
 
     def count_ops(self) -> Counter:
         return Counter(op.name for op in self.ops)

@@ -7,8 +7,9 @@ Oracle styles:
 - ``"marked"`` (the paper's U_array): the marked set {i : v_i < t} is computed classically and
   each marked index gets one multi-controlled Z (control values = the bits of i).
 - ``"comparator"`` (coherent): a QROM by unary iteration loads each value's b-bit code into a
-  data register, a comparator against the classical threshold code flips a flag, Z on the flag
-  kicks the phase, then comparator and QROM are uncomputed, leaving every ancilla clean.
+  data register, a comparator against the classical threshold code computes [code < threshold]
+  into one qubit, Z on it kicks the phase, then comparator and QROM are uncomputed, leaving every
+  ancilla clean (``comparator="chain"``, the default, or the older ``"textbook"`` comparison).
 """
 
 from __future__ import annotations
@@ -18,12 +19,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from . import oracle_costs
 from .errors import OracleError
 from .ir import Circuit, CircuitBuilder, Op, inverse_ops, make_op
 from .limits import check_circuit_values, is_int
 from .quantize import Quantized, check_threshold, check_values, quantize
 
 ORACLES = ("marked", "comparator")
+COMPARATORS = ("chain", "textbook")
+UNCOMPUTES = ("unitary", "measure")
 
 
 def index_qubits(n_values: int) -> int:
@@ -73,25 +77,21 @@ def marked_flip_ops(idx: tuple[int, ...], marked: np.ndarray, flag: int) -> list
     return [make_op("MCX", flag, idx, _bits_of(i, n)) for i in marked.tolist()]
 
 
-def unary_qrom_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, ...], codes: list[int],
-                   n_values: int) -> list[Op]:
-    """data ^= code[index] by unary iteration (Babbush et al. 2018, arXiv:1805.03662, Fig. 7 style).
-
-    Walks the index bits from most to least significant; ``anc[l]`` holds "the top l+1 index
-    bits equal this prefix". Each internal node costs one AND, one CX to switch to the second
-    branch and one AND_DAG. Padded indices (>= n_values) must read the all-ones code; rather than
-    visit them, the leaves load ``~code`` and the register is inverted at the end, so subtrees
-    lying wholly beyond ``n_values`` are skipped. ``len(anc) == len(idx)``.
-    """
-    n = len(idx)
-    msb_first = list(reversed(idx))
-    pad = (1 << len(data)) - 1
+def unary_iteration(bits: list[int], anc: tuple[int, ...], n_leaves: int, leaf) -> list[Op]:
+    """The unary iteration of Babbush et al. 2018 (arXiv:1805.03662, Fig. 7 style) over ``bits``
+    (most significant first): ``leaf(prefix, ctrl)`` gives the ops for leaf ``prefix`` < ``n_leaves``,
+    ``ctrl`` a qubit that is 1 exactly when the bits spell ``prefix`` (None when there are no bits).
+    ``anc[l]`` holds "the top l+1 bits equal this prefix"; each internal node costs one AND, one CX to
+    switch to its second branch and one AND_DAG; subtrees wholly at or beyond ``n_leaves`` are skipped."""
+    n = len(bits)
+    if n == 0:
+        return list(leaf(0, None))
     ops: list[Op] = []
 
     def visit(level: int, prefix: int, parent: int | None) -> None:
-        bit, a = msb_first[level], anc[level]
+        bit, a = bits[level], anc[level]
         span = 1 << (n - level - 1)  # leaves under each child
-        has_second = (prefix * 2 + 1) * span < n_values
+        has_second = (prefix * 2 + 1) * span < n_leaves
         if parent is None:
             ops.extend([make_op("CX", (bit, a)), make_op("X", a)])  # a = NOT bit
         else:
@@ -110,27 +110,132 @@ def unary_qrom_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, 
     def child(level: int, prefix: int, ctrl: int) -> None:
         if level < n - 1:
             visit(level + 1, prefix, ctrl)
-            return
-        stored = pad ^ codes[prefix]  # prefix < n_values here
-        ops.extend(make_op("CX", (ctrl, data[j])) for j in range(len(data)) if (stored >> j) & 1)
+        else:
+            ops.extend(leaf(prefix, ctrl))
 
     visit(0, 0, None)
-    ops.extend(make_op("X", q) for q in data)
     return ops
 
 
-def comparator_ops(data: tuple[int, ...], eq: tuple[int, ...], flag: int, code: int) -> list[Op]:
-    """flag ^= [data < code] for a classical ``code`` (0 <= code <= 2^b); ``len(eq) == b - 1``.
+def unary_qrom_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, ...], codes: list[int],
+                   n_values: int) -> list[Op]:
+    """data ^= code[index] by unary iteration over the index (:func:`unary_iteration`).
 
-    x < c iff at the most significant bit where they differ x has 0 and c has 1. ``eq`` holds the
-    chain "all bits above this one equal c's"; the terms for the bits where c has 1 are
-    disjoint, so XOR-ing each into the flag computes their OR. The chain is uncomputed after.
+    Padded indices (>= n_values) must read the all-ones code; rather than visit them, the leaves
+    load ``~code`` and the register is inverted at the end, so subtrees lying wholly beyond
+    ``n_values`` are skipped. ``len(anc) == len(idx)``."""
+    pad = (1 << len(data)) - 1
+
+    def leaf(i: int, ctrl: int) -> list[Op]:
+        stored = pad ^ codes[i]
+        return [make_op("CX", (ctrl, data[j])) for j in range(len(data)) if (stored >> j) & 1]
+
+    return unary_iteration(list(reversed(idx)), anc, n_values, leaf) + [make_op("X", q) for q in data]
+
+
+def one_hot_ops(bits: tuple[int, ...], out: tuple[int, ...]) -> list[Op]:
+    """out[l] = [bits spell l] for l < 2^len(bits) (``out`` clean, len(out) == 2^len(bits)): each bit
+    splits every one-hot qubit in two, one AND apiece, the first bit by CX alone: 2^m - 2 ANDs."""
+    ops = [make_op("X", out[0])]
+    for t, bit in enumerate(bits):
+        for s in range(1 << t):
+            hi = out[s + (1 << t)]
+            ops.append(make_op("CX", (bit, hi)) if t == 0 else make_op("AND", (out[s], bit, hi)))
+            ops.append(make_op("CX", (hi, out[s])))
+    return ops
+
+
+def measured_unload_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, ...], free: tuple[int, ...],
+                        codes: list[int], n_values: int, clbits: tuple[int, ...], low_bits: int) -> list[Op]:
+    """Uncompute :func:`unary_qrom_ops` by measurement (Berry et al. 2019, arXiv:1902.02134, App. C;
+    Qualtran's ``QROAMClean`` adjoint). The data qubits, holding ``~code[i]`` once the final inversion
+    is undone (0 for padded indices), are measured in the X basis into ``clbits`` and reset: that
+    leaves the phase (-1)^(m . stored[i]), which is undone by a one-hot register over the
+    ``low_bits`` least significant index bits (on the ``free`` qubits, which must be clean) and a
+    unary iteration over the high bits applying, at leaf h, CZ(leaf, onehot[l]) conditioned on m_j
+    for every set bit j of stored[h 2^low_bits + l]. Cost (:func:`oracle_costs.measured_unload`):
+    2^low_bits - 2 + ~2^(n - low_bits) ANDs, against the unitary inverse's ~N."""
+    b = len(data)
+    k = 1 << low_bits
+    pad = (1 << b) - 1
+    onehot = free[:k]
+    ops = [make_op("X", q) for q in data]
+    for j, q in enumerate(data):
+        ops += [make_op("MEAS_X", q, clbit=clbits[j]), make_op("PREP_Z", q)]
+    hot = one_hot_ops(idx[:low_bits], onehot)
+
+    def leaf(h: int, ctrl: int | None) -> list[Op]:
+        out = []
+        for lo in range(k):
+            i = (h << low_bits) + lo
+            stored = pad ^ codes[i] if i < n_values else 0
+            for j in range(b):
+                if (stored >> j) & 1:
+                    out.append(make_op("CZ", (ctrl, onehot[lo])) if ctrl is not None else make_op("Z", onehot[lo]))
+                    out[-1] = out[-1].with_condition(clbits[j])
+        return out
+
+    high = list(reversed(idx[low_bits:]))
+    fix = unary_iteration(high, anc, -(-n_values // k), leaf)
+    return ops + hot + fix + list(inverse_ops(hot))
+
+
+def _lt_chain(data: tuple[int, ...], eq: tuple[int, ...], code: int) -> tuple[list[Op], tuple[int, bool] | None]:
+    """Ops computing [data < code] into one literal (qubit, negated), or None when it is constant 0.
+
+    From the least significant bit up, lt_j = [x mod 2^(j+1) < code mod 2^(j+1)]:
+    c_j = 1: lt_j = NOT x_j OR lt_(j-1) = NOT (x_j AND NOT lt_(j-1));  c_j = 0: lt_j = NOT x_j AND lt_(j-1).
+    While lt is constant 0 (below the lowest set bit of the code) nothing is computed; every later
+    bit costs one AND into a fresh ``eq`` qubit: b - 1 - (trailing zeros of code) ANDs."""
+    ops: list[Op] = []
+    lit = None
+    for j, x in enumerate(data):
+        cj = (code >> j) & 1
+        if lit is None:
+            lit = (x, True) if cj else None
+            continue
+        u, v, out_neg = ((x, False), (lit[0], not lit[1]), True) if cj else ((x, True), lit, False)
+        flips = [make_op("X", q) for q, neg in (u, v) if neg]
+        ops += flips + [make_op("AND", (u[0], v[0], eq[j - 1]))] + flips
+        lit = (eq[j - 1], out_neg)
+    return ops, lit
+
+
+def comparator_ops(data: tuple[int, ...], eq: tuple[int, ...], flag: int, code: int, *, phase: bool = False,
+                   style: str = "chain") -> list[Op]:
+    """[data < code] for a classical ``code`` (0 <= code <= 2^b); ``len(eq) == b - 1``.
+
+    phase=False: flag ^= [data < code]; phase=True: |x> -> (-1)^[x < code] |x> (flag untouched).
+    Every ancilla is returned to |0>. Styles (COMPARATORS):
+    - ``"chain"``: one carry-style AND chain (:func:`_lt_chain`), uncomputed by AND_DAG (0 T with the
+      logical-AND lowering): 4 (b - 1 - tz(code)) T per comparison, whatever the code's set bits.
+    - ``"textbook"``: the flag XOR-ed with one term per set bit of the code (x < c iff at the most
+      significant differing bit x has 0 and c has 1; the terms are disjoint); each term into the
+      flag is a Toffoli (7 T), the "bits above are equal" chain is uncomputed after.
     """
+    if style not in COMPARATORS:
+        raise OracleError(f"unknown comparator style {style!r}; allowed: {COMPARATORS}")
     b = len(data)
     if code >= (1 << b):
-        return [make_op("X", flag)]
+        return [make_op("Z", flag), make_op("X", flag), make_op("Z", flag), make_op("X", flag)] if phase \
+            else [make_op("X", flag)]  # everything is below: a global -1, or the flag set
     if code <= 0:
         return []
+    if style == "textbook":
+        ops = _textbook_comparator(data, eq, flag, code)
+        return ops + [make_op("Z", flag)] + list(inverse_ops(ops)) if phase else ops
+    chain, lit = _lt_chain(data, eq, code)
+    q, neg = lit
+    if phase:
+        mid = [make_op("X", q), make_op("Z", q), make_op("X", q)] if neg else [make_op("Z", q)]
+    else:
+        mid = [make_op("CX", (q, flag))] + ([make_op("X", flag)] if neg else [])
+    return chain + mid + list(inverse_ops(chain))
+
+
+def _textbook_comparator(data: tuple[int, ...], eq: tuple[int, ...], flag: int, code: int) -> list[Op]:
+    """flag ^= [data < code], 0 < code < 2^b, with the "bits above equal" chain uncomputed."""
+    b = len(data)
     cb = [(code >> j) & 1 for j in range(b)]
     seq: list[Op] = []  # terms and chain, in program order
     chain: list[Op] = []
@@ -177,42 +282,63 @@ def _layout(b: CircuitBuilder, n_values: int, oracle: str, bits: int | None, fla
 
 
 def _oracle_ops(lay: OracleLayout, values: np.ndarray, threshold: float, oracle: str, q: Quantized | None,
-                phase: bool) -> list[Op]:
+                phase: bool, comparator: str = "chain", uncompute: str = "unitary", clbits=()) -> list[Op]:
     if oracle == "marked":
         marked = np.flatnonzero(values < threshold)
         return marked_phase_ops(lay.idx, marked) if phase else marked_flip_ops(lay.idx, marked, lay.flag)
     load = unary_qrom_ops(lay.idx, lay.anc, lay.data, q.codes.tolist(), len(values))
-    compare = comparator_ops(lay.data, lay.eq, lay.flag, q.threshold_code(threshold))
-    if phase:  # compute the flag, kick the phase, uncompute: every ancilla returns to |0>
-        return load + compare + [make_op("Z", lay.flag)] + list(inverse_ops(compare)) + list(inverse_ops(load))
-    return load + compare + list(inverse_ops(load))  # flip form: the flag keeps the answer
+    compare = comparator_ops(lay.data, lay.eq, lay.flag, q.threshold_code(threshold), phase=phase, style=comparator)
+    # every ancilla returns to |0> (flip form: the flag keeps the answer)
+    return load + compare + _unload(lay, q, len(values), uncompute, load, clbits)
 
 
-def _check_oracle(oracle: str) -> None:
+def _check_oracle(oracle: str, comparator: str = "chain", uncompute: str = "unitary") -> None:
     if oracle not in ORACLES:
         raise OracleError(f"unknown oracle style {oracle!r}; allowed: {ORACLES}")
+    if comparator not in COMPARATORS:
+        raise OracleError(f"unknown comparator style {comparator!r}; allowed: {COMPARATORS}")
+    if uncompute not in UNCOMPUTES:
+        raise OracleError(f"unknown QROM uncompute {uncompute!r}; allowed: {UNCOMPUTES}")
 
 
-def marking_oracle(values, threshold, *, oracle: str = "marked", phase: bool = True, bits: int | None = None) -> Circuit:
+def _unload(lay: OracleLayout, q: Quantized, n_values: int, uncompute: str, load: list[Op], clbits) -> list[Op]:
+    """The QROM's uncompute: its unitary inverse, or by measurement into ``clbits`` (b of them)."""
+    if uncompute == "unitary":
+        return list(inverse_ops(load))
+    free = lay.eq + (lay.flag,) + lay.data
+    m = oracle_costs.best_low_bits(n_values, len(free))
+    return measured_unload_ops(lay.idx, lay.anc, lay.data, free, q.codes.tolist(), n_values, tuple(clbits), m)
+
+
+def marking_oracle(values, threshold, *, oracle: str = "marked", phase: bool = True, bits: int | None = None,
+                   comparator: str = "chain", uncompute: str = "unitary") -> Circuit:
     """The threshold oracle alone. phase=True: |i> -> -|i> for marked i. phase=False: a flag qubit
-    (register ``flag``) is XOR-ed with [v_i < threshold] (checkable by :func:`basis_simulate`)."""
-    _check_oracle(oracle)
+    (register ``flag``) is XOR-ed with [v_i < threshold] (checkable by :func:`basis_simulate`).
+    ``comparator``: the comparator oracle's comparison (COMPARATORS, see :func:`comparator_ops`);
+    ``uncompute``: its QROM's uncompute, ``"unitary"`` or ``"measure"`` (:func:`measured_unload_ops`:
+    mid-circuit X measurements into b classical bits and feed-forward, which Braket cannot run)."""
+    _check_oracle(oracle, comparator, uncompute)
+    if uncompute == "measure" and not phase:
+        raise OracleError("uncompute='measure' needs phase=True: the flip form keeps the flag, whose qubits the "
+                          "measured uncompute reuses")
     v = check_values(values)
     check_circuit_values(v.size, oracle)
     t = check_threshold(threshold)
     q = quantize(v, bits) if oracle == "comparator" else None
     b = CircuitBuilder(f"oracle_{oracle}")
     lay = _layout(b, len(v), oracle, q.bits if q else None, flag=not phase)
-    b.extend(_oracle_ops(lay, v, t, oracle, q, phase))
+    clbits = b.add_clbits(q.bits) if q and uncompute == "measure" else ()
+    b.extend(_oracle_ops(lay, v, t, oracle, q, phase, comparator, uncompute, clbits))
     b.meta.update(n_values=len(v), threshold=t, oracle=oracle, bits=q.bits if q else None)
     return b.build()
 
 
 def grover_round(values, threshold, iterations: int, *, oracle: str = "marked", measure: bool = True,
-                 bits: int | None = None) -> Circuit:
+                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary") -> Circuit:
     """Superposition over the indices, ``iterations`` x (oracle + diffusion), then (optionally)
     Z-measurement of the index register into classical bits 0..n-1 (bit k = index qubit k)."""
-    return GroverTemplate(values, iterations, oracle=oracle, measure=measure, bits=bits).circuit(threshold)
+    return GroverTemplate(values, iterations, oracle=oracle, measure=measure, bits=bits, comparator=comparator,
+                          uncompute=uncompute).circuit(threshold)
 
 
 class GroverTemplate:
@@ -224,8 +350,9 @@ class GroverTemplate:
     """
 
     def __init__(self, values, iterations: int, *, oracle: str = "marked", measure: bool = True,
-                 bits: int | None = None) -> None:
-        _check_oracle(oracle)
+                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary") -> None:
+        _check_oracle(oracle, comparator, uncompute)
+        self.comparator, self.uncompute = comparator, uncompute
         if not is_int(iterations, 0):
             raise OracleError(f"iterations must be an integer >= 0, got {iterations!r}")
         self.values = check_values(values)
@@ -240,9 +367,14 @@ class GroverTemplate:
         self._prep = superposition_ops(idx)
         self._diff = diffusion_ops(idx)
         self._meas = [make_op("MEAS_Z", qb, clbit=c) for c, qb in enumerate(idx)] if measure else []
+        self._clbits = len(self._meas)
         if oracle == "comparator":
             self._load = unary_qrom_ops(idx, self.layout.anc, self.layout.data, self.q.codes.tolist(), len(self.values))
-            self._unload = list(inverse_ops(self._load))
+            # measured uncompute: b classical bits per oracle call, after the index readout's n
+            n, nb = len(self._meas), self.q.bits
+            self._unloads = [_unload(self.layout, self.q, len(self.values), uncompute, self._load,
+                                     range(n + it * nb, n + (it + 1) * nb)) for it in range(self.iterations)]
+            self._clbits += self.iterations * nb if uncompute == "measure" else 0
 
     def circuit(self, threshold) -> Circuit:
         t = check_threshold(threshold)
@@ -250,13 +382,15 @@ class GroverTemplate:
         if self.oracle == "marked":
             orc = marked_phase_ops(lay.idx, np.flatnonzero(self.values < t))
         else:
-            cmp_ = comparator_ops(lay.data, lay.eq, lay.flag, self.q.threshold_code(t))
-            orc = self._load + cmp_ + [make_op("Z", lay.flag)] + list(inverse_ops(cmp_)) + self._unload
-        body = orc + self._diff
-        ops = self._prep + body * self.iterations + self._meas
+            cmp_ = comparator_ops(lay.data, lay.eq, lay.flag, self.q.threshold_code(t), phase=True, style=self.comparator)
+        ops = list(self._prep)
+        for it in range(self.iterations):
+            ops += (orc if self.oracle == "marked" else self._load + cmp_ + self._unloads[it]) + self._diff
+        ops += self._meas
         marked = np.flatnonzero(self.values < t)
         meta = dict(n_values=len(self.values), threshold=t, oracle=self.oracle, iterations=self.iterations,
                     marked=int(marked.size), marked_indices=tuple(marked.tolist()), n_qubits_index=len(lay.idx),
-                    bits=self.q.bits if self.q else None)
+                    bits=self.q.bits if self.q else None, comparator=self.comparator if self.q else None,
+                    uncompute=self.uncompute if self.q else None)
         name = f"grover_{self.oracle}_N{len(self.values)}_k{self.iterations}"
-        return Circuit(self._n, tuple(ops), self._regs, len(self._meas), name, meta)
+        return Circuit(self._n, tuple(ops), self._regs, self._clbits, name, meta)

@@ -13,7 +13,7 @@ from pathlib import Path
 from rich.console import Console
 from rich.progress import Progress
 
-from qfp_app.count_table import count_rows, markdown, write_rows
+from qfp_app.count_table import VARIANTS, count_rows, markdown, write_rows
 
 
 def main(argv=None) -> int:
@@ -23,7 +23,7 @@ def main(argv=None) -> int:
     args = ap.parse_args(argv)
     sizes = (4, 8, 16) if args.quick else (4, 8, 16, 32, 64, 128, 256)
     with Progress() as bar:
-        task = bar.add_task("counting", total=len(sizes) * 2)
+        task = bar.add_task("counting", total=len(sizes) * len(VARIANTS))
         rows = count_rows(sizes, progress=lambda: bar.advance(task))
     out = Path(args.out)
     csv_path, json_path = write_rows(rows, out)

@@ -52,12 +52,15 @@ def test_paper_routes_table():
 
 
 def test_t_cnot_rows(t_cnot_rows):
-    """Old rows named the compiler in "source" and the total in "total"; the numbers are the same."""
+    """Old rows named the compiler in "source" and the total in "total"; the numbers are the same. The
+    comparator construction of that time is the "comparator-textbook" variant now (issue 15 made a
+    cheaper comparison the default)."""
     rename = {"qfp:logical-and:clifford+t": "qfp:logical-and", "qfp:clean-ancilla:clifford+t": "qfp:clean-ancilla",
               "qiskit:transpile:O3": "qiskit:O3"}
     now = {(r["N"], r["oracle"], r["framework"]): r for r in t_cnot_rows}
     for old in BEFORE["t_cnot_rows"]:
-        r = now[(old["N"], old["oracle"], rename[old["source"]])]
+        oracle = "comparator-textbook" if old["oracle"] == "comparator" else old["oracle"]
+        r = now[(old["N"], oracle, rename[old["source"]])]
         assert (r["t_count"], r["cnot_count"], r["total_gates"], r["depth"], r["qubits"]) == (
             old["t_count"], old["cnot_count"], old["total"], old["depth"], old["qubits"]), old
 

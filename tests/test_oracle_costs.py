@@ -1,0 +1,217 @@
+"""The comparator oracle at issue 15's state: the chain comparator, the measured QROM uncompute, their
+cost formulas (qfp_quantum.oracle_costs) against the counted lowered circuits, and equivalence checked
+three independent ways (qfp's basis / state-vector simulators, each SDK's simulator, MQT QCEC)."""
+
+import itertools
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from qfp_quantum import (
+    basis_simulate,
+    emit,
+    gate_counts,
+    grover_round,
+    lower,
+    marking_oracle,
+    quantize,
+    run,
+    simulate,
+)
+from qfp_quantum import oracle_costs as oc
+from qfp_quantum.backends import success_probability
+from qfp_quantum.errors import EmitError, OracleError
+from qfp_quantum.gates import GATES
+from qfp_quantum.ir import CircuitBuilder
+from qfp_quantum.library import comparator_ops
+
+from .deferred import defer_measurements
+
+VARIANTS = [("chain", "unitary"), ("textbook", "unitary"), ("chain", "measure")]
+
+
+def _values(n: int, seed: int, repeats: bool) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    return rng.integers(0, max(2, n // 2), n).astype(float) if repeats else rng.permutation(n).astype(float)
+
+
+def _formula(v: np.ndarray, t: float, comparator: str, uncompute: str, k: int) -> oc.Cost:
+    q = quantize(v)
+    stored = sum(q.bits - bin(int(c)).count("1") for c in q.codes)
+    orc = oc.comparator_oracle(len(v), q.bits, q.threshold_code(t), stored, comparator_style=comparator,
+                               uncompute=uncompute)
+    return oc.grover_round(len(v), k, orc)
+
+
+@settings(max_examples=30, deadline=None)
+@given(st.integers(2, 1024), st.integers(0, 2**16), st.booleans(), st.floats(0.0, 1.0), st.sampled_from(VARIANTS),
+       st.integers(1, 2))
+def test_cost_formulas_equal_the_counted_lowered_circuit(n, seed, repeats, quantile, variant, k):
+    """T, Toffoli (AND + CCX) and CNOT of a comparator round, from the formulas, equal the counts of
+    the logical-AND lowering into Clifford+T, for N = 2 ... 1024 (powers of two or not)."""
+    v = _values(n, seed, repeats)
+    t = float(np.quantile(v, quantile)) + 0.5
+    c = grover_round(v, t, k, oracle="comparator", comparator=variant[0], uncompute=variant[1])
+    f = _formula(v, t, *variant, k)
+    g = gate_counts(c, basis="clifford+t", strategy="logical-and")
+    ands = lower(c, strategy="logical-and", basis=None).count_ops()
+    assert (g.t_count, g.cnot_count) == (f.t_count, f.cx)
+    assert ands["AND"] + ands.get("CCX", 0) == f.toffolis
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 16, 100, 256, 1000])
+def test_marked_oracle_and_diffusion_formulas(n):
+    m = max(1, n // 4)
+    v = np.ones(n)
+    v[:m] = 0.0
+    g = gate_counts(grover_round(v, 0.5, 1), basis="clifford+t", strategy="logical-and")
+    f = oc.grover_round(n, 1, oc.marked_oracle(n, m))
+    assert (g.t_count, g.cnot_count) == (f.t_count, f.cx)
+
+
+def test_formula_pieces_match_the_issue_arithmetic():
+    """QROM load over L = 2^n: 4 (L - 2) T; L = 100: 101 ANDs (the padding overhead issue 15 names);
+    chain comparator: 4 (b - 1 - tz(code)) T whatever the set bits; textbook: 2 (4 (b - 2) + 7 w)."""
+    assert oc.qrom_load(256, 0).t_count == 4 * 254 and oc.qrom_load(100, 0).ands == 101
+    assert oc.comparator(8, 0b10110110, "chain").t_count == 4 * (8 - 1 - 1)
+    assert oc.comparator(8, 0b00000001, "chain").t_count == 4 * 7
+    assert oc.comparator(8, 0b10110110, "textbook").t_count == 2 * (4 * 6 + 7 * 4)
+    assert oc.comparator(8, 0, "chain") == oc.Cost() == oc.comparator(8, 256, "chain")
+    m = oc.best_low_bits(256, 16)
+    assert m == 4 and oc.measured_unload(256, m).toffolis == 28  # Qualtran's QROAMClean adjoint: 28 at L = 256
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 6).flatmap(lambda b: st.tuples(st.just(b), st.integers(0, 1 << b))),
+       st.sampled_from(["chain", "textbook"]))
+def test_comparator_on_every_input(bc, style):
+    """flag ^= [x < code] on every x with every ancilla back to 0 (basis simulation), and the phase form
+    maps each clean-ancilla |x> to (-1)^[x < code] |x> (state vector)."""
+    b, code = bc
+    bld = CircuitBuilder("cmp")
+    data = bld.add_register("data", b).qubits
+    eq = bld.add_register("eq", max(b - 1, 0)).qubits
+    flag = bld.add_register("flag", 1).qubits[0]
+    bld.extend(comparator_ops(data, eq, flag, code, style=style))
+    x = np.arange(1 << b)
+    out = basis_simulate(bld.build(), x)
+    assert np.array_equal(out, x | ((x < code).astype(np.int64) << flag))
+    ph = CircuitBuilder("cmp_phase")
+    data = ph.add_register("data", b).qubits
+    eq = ph.add_register("eq", max(b - 1, 0)).qubits
+    flag = ph.add_register("flag", 1).qubits[0]
+    ph.extend(comparator_ops(data, eq, flag, code, phase=True, style=style))
+    c = ph.build()
+    for xi in x.tolist():  # each clean-ancilla basis state goes to (-1)^[x < code] times itself
+        out, _ = simulate(c, initial=xi)
+        want = np.zeros_like(out)
+        want[xi] = -1.0 if xi < code else 1.0
+        assert np.allclose(out, want)
+
+
+def test_unknown_variants_are_refused():
+    with pytest.raises(OracleError, match=r"unknown comparator style 'fast'; allowed: \('chain', 'textbook'\)"):
+        grover_round([1.0, 2.0], 1.5, 1, oracle="comparator", comparator="fast")
+    with pytest.raises(OracleError, match=r"unknown QROM uncompute 'magic'; allowed: \('unitary', 'measure'\)"):
+        marking_oracle([1.0, 2.0], 1.5, oracle="comparator", uncompute="magic")
+    with pytest.raises(OracleError, match="uncompute='measure' needs phase=True"):
+        marking_oracle([1.0, 2.0], 1.5, oracle="comparator", phase=False, uncompute="measure")
+
+
+def _index_state(n_index: int, seed: int) -> np.ndarray:
+    rng = np.random.default_rng(seed)
+    psi = rng.normal(size=1 << n_index) + 1j * rng.normal(size=1 << n_index)
+    return psi / np.linalg.norm(psi)
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 7, 8])
+def test_measured_uncompute_is_exact_for_every_outcome(n):
+    """For every pattern of the X-measurement outcomes, the measured-uncompute oracle maps a random
+    index state to the phase-marked one with every ancilla clean (state-vector reference, outcomes forced)."""
+    v = _values(n, n, repeats=False)
+    t = float(n // 2) + 0.5
+    c = marking_oracle(v, t, oracle="comparator", uncompute="measure")
+    ni = max(1, int(np.ceil(np.log2(n))))
+    psi = _index_state(ni, n)
+    full = np.zeros(1 << c.num_qubits, complex)
+    full[: 1 << ni] = psi
+    want = psi * np.array([-1.0 if i < n and v[i] < t else 1.0 for i in range(1 << ni)])
+    meas = [k for k, op in enumerate(c.ops) if GATES[op.name].kind == "measure"]
+    assert len(meas) == quantize(v).bits
+    for bits in itertools.product((0, 1), repeat=len(meas)):
+        out, _ = simulate(c, initial=full, forced=dict(zip(meas, bits)))
+        got = out[: 1 << ni]
+        assert np.isclose(np.linalg.norm(got), 1.0) and np.isclose(abs(np.vdot(want, got)), 1.0)
+
+
+@pytest.mark.parametrize("n", [5, 8])
+def test_lowered_measured_round_keeps_the_grover_distribution(n):
+    """Lowered (logical-AND, Clifford+T: more mid-circuit measurements), a measured-uncompute round
+    gives the ideal index distribution on every seeded run of the reference simulator."""
+    v = _values(n, 1, repeats=False)
+    t = float(n // 4) + 0.5
+    c = lower(grover_round(v, t, 1, oracle="comparator", uncompute="measure", measure=False),
+              strategy="logical-and", basis="clifford+t")
+    ni = int(np.ceil(np.log2(n)))
+    marked = np.flatnonzero(v < t)
+    p_ideal = success_probability(ni, marked.size, 1)
+    for seed in range(3):
+        psi, _ = simulate(c, seed=seed)
+        probs = np.abs(psi.reshape(-1, 1 << ni)[0]) ** 2  # ancillas clean: all weight on their |0>
+        assert np.isclose(probs.sum(), 1.0) and np.isclose(probs[marked].sum(), p_ideal)
+
+
+def test_measured_round_on_the_sdks_and_braket_refuses():
+    v = _values(8, 2, repeats=False)
+    c = grover_round(v, 2.5, 1, oracle="comparator", uncompute="measure")
+    assert c.measured_clbits == (0, 1, 2)  # the X measurements feed forward: not outputs
+    p = success_probability(3, int((v < 2.5).sum()), 1)
+    for backend in ("qiskit-aer", "cirq"):
+        counts = run(c, backend=backend, shots=2000, seed=3)
+        hit = sum(counts.get(int(i), 0) for i in np.flatnonzero(v < 2.5)) / 2000
+        assert set(counts) <= set(range(8)) and abs(hit - p) < 5 * np.sqrt(p * (1 - p) / 2000)
+    with pytest.raises(EmitError, match="braket"):
+        run(c, backend="braket-sv", shots=10)
+
+
+qcec = pytest.importorskip("mqt.qcec")
+
+
+def _with_ancillas(qc, n_index: int):
+    """The same circuit with every qubit past the index in a Qiskit AncillaRegister (QCEC assumes |0>)."""
+    from qiskit import AncillaRegister, QuantumCircuit, QuantumRegister
+
+    out = QuantumCircuit(QuantumRegister(n_index, "idx"), AncillaRegister(qc.num_qubits - n_index, "anc"))
+    out.compose(qc.remove_final_measurements(inplace=False), qubits=range(qc.num_qubits), inplace=True)
+    return out
+
+
+@pytest.mark.parametrize("n", [4, 6, 8, 16])
+@pytest.mark.parametrize("variant", VARIANTS)
+def test_qcec_comparator_oracle_equals_the_marked_oracle(n, variant):
+    """MQT QCEC: the clean-ancilla lowering of the comparator oracle (the measured uncompute deferred into
+    controlled gates by tests/deferred.py) equals the marked oracle built from the classical marked set;
+    a one-step-off threshold is caught."""
+    v = _values(n, n + 1, repeats=False)
+    ni = int(np.ceil(np.log2(n)))
+    for t, ok in ((float(n // 4) + 0.5, True), (float(n // 4) + 1.5, False)):
+        ref = emit(marking_oracle(v, float(n // 4) + 0.5, oracle="marked"), "qiskit")
+        c = lower(marking_oracle(v, t, oracle="comparator", comparator=variant[0], uncompute=variant[1]),
+                  strategy="clean-ancilla", basis="clifford+t")
+        if variant[1] == "measure":
+            c = defer_measurements(c)
+        res = qcec.verify(ref, _with_ancillas(emit(c, "qiskit"), ni))
+        assert (str(res.equivalence) in ("EquivalenceCriterion.equivalent",
+                                         "EquivalenceCriterion.equivalent_up_to_global_phase")) == ok, (t, res)
+
+
+def test_headline_comparator_round_at_256(t_cnot_rows):
+    """Issue 15's target: the comparator round at N = 256 (a quarter marked) costs at least 5x fewer T than
+    Qiskit O3 makes of the same oracle, and the marked oracle is no worse than before (1560 T)."""
+    pick = {(r["N"], r["oracle"], r["framework"]): r["t_count"] for r in t_cnot_rows}
+    best = pick[(256, "comparator-measured", "qfp:logical-and")]
+    assert pick[(256, "comparator", "qiskit:O3")] >= 5 * best
+    assert best < pick[(256, "comparator", "qfp:logical-and")] < pick[(256, "comparator-textbook", "qfp:logical-and")]
+    assert pick[(256, "marked", "qfp:logical-and")] <= 1560

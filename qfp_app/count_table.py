@@ -79,4 +79,9 @@ def markdown(rows: list[dict]) -> str:
                 ratio = b["t_count"] / a["t_count"] if a["t_count"] else float("inf")
                 lines.append(f"| {n} | {o} | {a['t_count']} | {a['cnot_count']} | {b['t_count']} | {b['cnot_count']} | "
                              f"{ratio:.1f} |")
+    top = max(r["N"] for r in rows)
+    best, plain = pick.get((top, "comparator-measured", "qfp:logical-and")), pick.get((top, "comparator", "qiskit:O3"))
+    if best and plain:
+        lines.append(f"\nComparator round at N = {top}: qfp's comparator-measured {best['t_count']} T against Qiskit O3's "
+                     f"{plain['t_count']} T for the unitary comparator oracle: {plain['t_count'] / best['t_count']:.1f}x.")
     return "\n".join(lines) + "\n"

@@ -12,6 +12,7 @@ from pathlib import Path
 from qfp_graph import PAPER_ROUTES
 
 from . import (
+    crossover,
     emulator_validation,
     noise_tolerance,
     packing_study,
@@ -37,6 +38,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "noise-tolerance": lambda: _from_results("noise_tolerance",
                                              lambda rows, d: noise_tolerance.markdown(rows, d["published_p2"])),
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
+    "crossover": lambda: _from_results("crossover", lambda rows, d: crossover.markdown(d)),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

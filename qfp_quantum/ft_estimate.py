@@ -23,6 +23,8 @@ import contextlib
 import io
 from dataclasses import dataclass
 
+import numpy as np
+
 from .emit import emit
 from .errors import QuantumError
 from .ir import Circuit
@@ -69,6 +71,23 @@ def architecture(preset: str):
 def fault_tolerant_estimate(circuit: Circuit, preset: str = "superconducting", *,
                             max_error: float = 1e-3) -> FTEstimate:
     """Logical and physical qubits and runtime (s) of ``circuit`` on a model, total error <= max_error."""
+    return _estimate(emit(circuit, "qasm3"), preset, max_error, "this circuit")
+
+
+def estimate_from_counts(num_qubits: int, t_count: int, measurements: int = 0, *, preset: str = "superconducting",
+                         max_error: float = 1e-3) -> FTEstimate:
+    """The same estimate from logical counts alone (qdk's ``LogicalCounts``: T gates and measurements one
+    after another), for algorithms too large to build: ``num_qubits`` logical qubits, ``t_count`` T gates."""
+    for name, v, low in (("num_qubits", num_qubits, 1), ("t_count", t_count, 0), ("measurements", measurements, 0)):
+        if not (isinstance(v, int | np.integer) and v >= low):
+            raise QuantumError(f"{name} must be an integer >= {low}, got {v!r}")
+    from qdk.estimator import LogicalCounts
+
+    counts = LogicalCounts({"numQubits": int(num_qubits), "tCount": int(t_count), "measurementCount": int(measurements)})
+    return _estimate(counts, preset, max_error, f"{num_qubits} qubits, {t_count} T")
+
+
+def _estimate(program, preset: str, max_error: float, what: str) -> FTEstimate:
     if not 0 < max_error < 1:
         raise QuantumError(f"max_error must be in (0, 1), got {max_error}")
     arch = architecture(preset)
@@ -79,11 +98,11 @@ def fault_tolerant_estimate(circuit: Circuit, preset: str = "superconducting", *
 
     said = io.StringIO()
     with contextlib.redirect_stdout(said):  # qdk prints its reasons when nothing fits the budget
-        table = estimate(OpenQASMApplication(emit(circuit, "qasm3")), arch,
+        table = estimate(OpenQASMApplication(program), arch,
                          SurfaceCode.q() * Litinski19Factory.q(), PSSPC.q() * LatticeSurgery.q(),
                          max_error=max_error)
     if not len(table):
-        raise QuantumError(f"qdk found no fault-tolerant layout for this circuit on {preset!r} within "
+        raise QuantumError(f"qdk found no fault-tolerant layout for {what} on {preset!r} within "
                            f"max_error={max_error}. qdk says: {said.getvalue().strip()}")
     best = min(table, key=lambda e: (e.qubits, e.runtime))
     props = {property_name(k): v for k, v in best.properties.items()}

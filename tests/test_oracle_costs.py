@@ -215,3 +215,89 @@ def test_headline_comparator_round_at_256(t_cnot_rows):
     assert pick[(256, "comparator", "qiskit:O3")] >= 5 * best
     assert best < pick[(256, "comparator", "qfp:logical-and")] < pick[(256, "comparator-textbook", "qfp:logical-and")]
     assert pick[(256, "marked", "qfp:logical-and")] <= 1560
+
+
+QUALTRAN = __import__("json").loads((__import__("pathlib").Path(__file__).parent / "data" / "qualtran_costs.json")
+                                    .read_text())
+
+
+@pytest.mark.parametrize("row", QUALTRAN["rows"], ids=lambda r: f"L{r['L']}")
+def test_costs_against_qualtrans_own_bloqs(row):
+    """Against Qualtran 0.7's QECGatesCost of the equivalent bloqs (recorded by scripts/qualtran_costs.py in
+    its own venv: its pins clash with mitiq's): the chain comparator needs fewer ANDs than LessThanConstant
+    for every code; the unary QROM load and the measured uncompute cost exactly Qualtran's QROM and
+    QROAMClean adjoint at powers of two. Off powers of two qfp pays for its padded indices, which sit in
+    the Grover superposition and must stay unmarked (Qualtran's QROM assumes indices < L)."""
+    L, b = row["L"], row["b"]
+    for code, cost in row["less_than_constant"].items():
+        assert oc.comparator(b, int(code), "chain").ands < cost["and_bloq"] == b
+    n = oc.index_bits(L)
+    unlimited = min(oc.measured_unload(L, m).toffolis for m in range(n + 1))
+    if L & (L - 1) == 0:
+        assert oc.qrom_load(L, 0).ands == row["qrom"]["and_bloq"] == row["qroam_clean_k1"]["and_bloq"]
+        assert unlimited == row["qroam_clean_adjoint"]["toffoli"]
+    else:
+        assert 0 < oc.qrom_load(L, 0).ands - row["qrom"]["and_bloq"] <= n - 2
+
+
+def test_oracle_at_256_costs_no_more_than_qualtrans_construction():
+    """Done-when of issue 15: at N = 256 (b = 9, threshold code N / 4) qfp's oracle, load + comparator +
+    clean uncompute, costs at most Qualtran's QROM + LessThanConstant + its adjoint + QROAMClean adjoint."""
+    row = next(r for r in QUALTRAN["rows"] if r["L"] == 256)
+    q = row["qrom"]["and_bloq"] + row["less_than_constant"]["64"]["and_bloq"] \
+        + row["less_than_constant_adjoint"]["and_bloq"] + row["qroam_clean_adjoint"]["toffoli"]
+    ours = oc.comparator_oracle(256, 9, 64, 0, uncompute="measure")
+    assert ours.t_count <= 4 * q and ours.toffolis == 254 + 2 + 28
+    assert (ours.t_count, 4 * q) == (1136, 1200)  # the README's numbers
+
+
+def test_crossover_counts_are_the_counted_circuits():
+    """The crossover's per-iteration T, measurements and logical qubits (formulas, used up to 2^30) equal
+    the counted lowered circuit wherever it can be built, and qdk's estimate from those counts equals its
+    estimate of the circuit itself."""
+    from qfp_app import crossover as cx
+    from qfp_quantum.ft_estimate import estimate_from_counts, fault_tolerant_estimate
+
+    for n in (4, 16, 64, 256):
+        v = np.arange(n, dtype=float)
+        c = lower(grover_round(v, 0.5, 1, oracle="comparator", uncompute="measure", measure=False),
+                  strategy="logical-and", basis="clifford+t")
+        ops = c.count_ops()
+        it = cx.iteration_counts(n, code=quantize(v).threshold_code(0.5))
+        assert quantize(v).bits == it["bits"]
+        assert (ops["T"] + ops["TDG"], ops["MEAS_X"], c.num_qubits) == (it["t_count"], it["measurements"], it["qubits"])
+        if n == 16:
+            a = fault_tolerant_estimate(c, "superconducting")
+            b = estimate_from_counts(c.num_qubits, ops["T"] + ops["TDG"], ops["MEAS_X"])
+            assert (a.physical_qubits, a.logical_qubits) == (b.physical_qubits, b.logical_qubits)
+            assert a.runtime_s == pytest.approx(b.runtime_s)
+
+
+def test_crossover_quick_and_the_committed_run(tmp_path):
+    import json
+    import sys
+    from pathlib import Path
+
+    from qfp_app import crossover as cx
+    from qfp_app.readme import SECTIONS, sections
+
+    root = Path(__file__).resolve().parents[1]
+    sys.path.insert(0, str(root / "scripts"))
+    try:
+        import crossover as script
+    finally:
+        sys.path.pop(0)
+    assert script.main(["--quick", "--out", str(tmp_path)]) == 0
+    quick = json.loads((tmp_path / "crossover.json").read_text())
+    assert {r["N"] for r in quick["rows"]} == set(cx.SIZES[:6]) and (tmp_path / "crossover.png").exists()
+    assert all(r["quantum_s"] > r["classical_s"] for r in quick["rows"])
+    committed = json.loads((root / "results" / "crossover.json").read_text())
+    assert {r["N"] for r in committed["rows"]} == set(cx.SIZES)
+    calls = {**committed["calls"], "measured": {int(k): v for k, v in committed["calls"]["measured"].items()}}
+    for r in committed["rows"]:
+        if r["N"] == 256 and r["construction"] == "unary":  # recompute qdk's cells from the committed calls
+            again = cx.quantum_row(256, "unary", r["preset"], calls, {}, committed["max_error"])
+            assert again["quantum_s"] == pytest.approx(r["quantum_s"]) and again["t_total"] == r["t_total"]
+    assert sections((root / "README.md").read_text())["crossover"] == SECTIONS["crossover"]()
+    with pytest.raises(ValueError, match="unknown construction 'magic'"):
+        cx.iteration_counts(16, "magic")

@@ -14,7 +14,9 @@ from qfp_quantum import (
     cirq_counts,
     gate_counts,
     grover_round,
+    oracle_costs,
     qiskit_counts,
+    quantize,
 )
 
 from .records import write_csv, write_json
@@ -26,7 +28,42 @@ VARIANTS = {
     "comparator": {"oracle": "comparator"},  # chain comparator, unitary QROM uncompute: runs on every SDK
     "comparator-measured": {"oracle": "comparator", "uncompute": "measure"},
     "comparator-textbook": {"oracle": "comparator", "comparator": "textbook"},  # the construction before issue 15
+    # the measured round with the select-swap load at its T-optimal block size (no qubit limit)
+    "comparator-qroam": {"oracle": "comparator", "uncompute": "measure", "qroam_block": "best"},
 }
+
+
+def _kwargs(variant: str, values: np.ndarray) -> dict:
+    kw = dict(VARIANTS[variant])
+    if kw.get("qroam_block") == "best":
+        kw["qroam_block"] = oracle_costs.best_qroam_block(len(values), quantize(values).bits)
+    return kw
+
+
+def qroam_rows(n: int = 256, blocks=(1, 2, 4, 8, 16, 32, 64), seed: int = 0) -> list[dict]:
+    """The select-swap trade-off of one measured comparator round (a quarter marked): per block size k,
+    counted qubits and T of the logical-AND lowering, and the formula's T (oracle_costs)."""
+    v = np.random.default_rng(seed).permutation(n).astype(float)
+    q = quantize(v)
+    rows = []
+    for k in blocks:
+        c = grover_round(v, float(n // 4), 1, oracle="comparator", uncompute="measure", qroam_block=k)
+        g = gate_counts(c, basis="clifford+t", strategy="logical-and")
+        f = oracle_costs.comparator_oracle(n, q.bits, q.threshold_code(float(n // 4)), 0, uncompute="measure",
+                                           qroam_block=k) + oracle_costs.diffusion(n)
+        rows.append({"N": n, "block": k, "qubits": g.qubits, "extra_qubits": oracle_costs.extra_qubits(q.bits, k),
+                     "t_count": g.t_count, "t_formula": f.t_count, "toffolis": f.toffolis, "cnot_count": g.cnot_count})
+    return rows
+
+
+def qroam_markdown(rows: list[dict]) -> str:
+    base = rows[0]["t_count"]
+    lines = ["| block k | qubits | extra qubits | T per round (counted = formula) | Toffolis | T vs k = 1 |",
+             "|---:|---:|---:|---:|---:|---:|"]
+    for r in rows:
+        lines.append(f"| {r['block']} | {r['qubits']} | {r['extra_qubits']} | {r['t_count']} | {r['toffolis']} | "
+                     f"{r['t_count'] / base:.2f} |")
+    return "\n".join(lines) + "\n"
 
 
 def _row(framework: str, g, seconds: float | None = None) -> dict:
@@ -57,7 +94,8 @@ def count_rows(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=tuple(VARIANTS), leve
         # distinct values (b = min bits): one draw for the marked oracle, one that every comparator variant shares
         drawn = {"marked": rng.permutation(n).astype(float), "comparator": rng.permutation(n).astype(float)}
         for oracle in oracles:
-            c = grover_round(drawn[VARIANTS[oracle]["oracle"]], float(n // 4), 1, **VARIANTS[oracle])
+            v = drawn[VARIANTS[oracle]["oracle"]]
+            c = grover_round(v, float(n // 4), 1, **_kwargs(oracle, v))
             rows += [{"N": n, "oracle": oracle, "marked": n // 4, **r} for r in round_counts(c, levels=levels, seed=seed)]
             if progress:
                 progress()
@@ -81,7 +119,11 @@ def markdown(rows: list[dict]) -> str:
                              f"{ratio:.1f} |")
     top = max(r["N"] for r in rows)
     best, plain = pick.get((top, "comparator-measured", "qfp:logical-and")), pick.get((top, "comparator", "qiskit:O3"))
+    qroam = pick.get((top, "comparator-qroam", "qfp:logical-and"))
     if best and plain:
-        lines.append(f"\nComparator round at N = {top}: qfp's comparator-measured {best['t_count']} T against Qiskit O3's "
-                     f"{plain['t_count']} T for the unitary comparator oracle: {plain['t_count'] / best['t_count']:.1f}x.")
+        line = (f"\nComparator round at N = {top} against Qiskit O3's {plain['t_count']} T for the unitary comparator "
+                f"oracle: qfp's comparator-measured {best['t_count']} T ({plain['t_count'] / best['t_count']:.1f}x)")
+        if qroam:
+            line += f", comparator-qroam {qroam['t_count']} T ({plain['t_count'] / qroam['t_count']:.1f}x)"
+        lines.append(line + ".")
     return "\n".join(lines) + "\n"

@@ -13,9 +13,9 @@ Assumptions, stated in every result: N distinct values, b = ceil(log2(N + 1)) bi
 odd (no trailing zeros: the dearest comparator); calls = oracle calls until the minimum is first
 measured (the emulator's measured mean, c sqrt(N) beyond the measured sizes: optimistic for quantum,
 which cannot know it has the minimum); QROM leaves hold b/2 set bits on average (CNOTs only).
-Constructions: ``unary`` (qfp's comparator oracle with the measured uncompute, built and counted) and
-``qroam`` (select-swap load, Low, Kliuchnikov & Schaeffer 2018 / Berry et al. 2019, as a formula with
-the T-optimal block size and no qubit limit; qfp does not build it).
+Constructions, both built by qfp and counted where they fit: ``unary`` (the comparator oracle with the
+measured uncompute) and ``qroam`` (the same with the select-swap load, Low, Kliuchnikov & Schaeffer
+2018, at its T-optimal block size with no qubit limit).
 """
 
 from __future__ import annotations
@@ -44,38 +44,21 @@ def code_bits(n_values: int) -> int:
 
 def qubits(n_values: int, construction: str = "unary", block: int = 1) -> int:
     """Logical qubits of one measured-uncompute comparator iteration: index n, unary ancillas n, data b,
-    comparator b - 1, flag 1, the diffusion's AND ladder n - 2; QROAM adds (block - 1) b data qubits."""
+    comparator b - 1, flag 1, the diffusion's AND ladder n - 2; QROAM adds (block - 1) b + 1."""
     n, b = oc.index_bits(n_values), code_bits(n_values)
-    return n + n + b + (b - 1) + 1 + max(n - 2, 0) + (block - 1) * b
-
-
-def qroam_load(n_values: int, b: int) -> tuple[oc.Cost, int]:
-    """(cost, block size k): select-swap load with k = 2^s minimising T: ceil(L/k) - 2 ANDs of a unary
-    iteration over the high bits and b (k - 1) controlled swaps at 4 T each (counted as 1 AND apiece,
-    as Qualtran's QROAMClean does: T 4 (k - 1) b at L = 256, b = 8, k = 4)."""
-    best = None
-    for s in range(0, oc.index_bits(n_values) + 1):
-        k = 1 << s
-        u = oc.unary_iteration(oc.index_bits(n_values) - s, -(-n_values // k))
-        cost = oc.Cost(ands=u.ands + b * (k - 1), cx=u.cx)
-        if best is None or cost.t_count < best[0].t_count:
-            best = (cost, k)
-    return best
+    return n + n + b + (b - 1) + 1 + max(n - 2, 0) + oc.extra_qubits(b, block)
 
 
 def iteration_counts(n_values: int, construction: str = "unary", code: int = 1) -> dict:
     """One Grover iteration (oracle + diffusion): T, measurements and logical qubits, from formulas;
     ``code``: the threshold code (default odd, the comparator's dearest case)."""
     b = code_bits(n_values)
-    unload = oc.measured_unload(n_values, oc.best_low_bits(n_values, 2 * b))
-    if construction == "unary":
-        load, block = oc.qrom_load(n_values, n_values * b // 2), 1
-    elif construction == "qroam":
-        load, block = qroam_load(n_values, b)
-    else:
+    if construction not in CONSTRUCTIONS:
         raise QuantumError(f"unknown construction {construction!r}; allowed: {CONSTRUCTIONS}")
-    it = load + oc.comparator(b, code, "chain") + unload + oc.diffusion(n_values)
-    return {"t_count": it.t_count, "toffolis": it.toffolis, "measurements": it.ands + b,  # AND_DAGs + X readouts
+    block = 1 if construction == "unary" else oc.best_qroam_block(n_values, b, code=code)
+    orc = oc.comparator_oracle(n_values, b, code, n_values * b // 2, uncompute="measure", qroam_block=block)
+    it = orc + oc.diffusion(n_values)
+    return {"t_count": it.t_count, "toffolis": it.toffolis, "measurements": it.ands + b * block,  # AND_DAGs + X readouts
             "qubits": qubits(n_values, construction, block), "block": block, "bits": b}
 
 

@@ -20,7 +20,7 @@ from . import (
     quito_device,
     shots_iterations,
 )
-from .count_table import count_rows, markdown
+from .count_table import count_rows, markdown, qroam_markdown, qroam_rows
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
 
@@ -30,6 +30,7 @@ _BLOCK = re.compile(r"(<!-- generated:(?P<name>[\w-]+) [^>]*-->\n)(?P<body>.*?)(
 SECTIONS: dict[str, Callable[[], str]] = {
     "paper-routes": lambda: routes_markdown(paper_route_rows(seed=0)),
     "t-cnot": lambda: markdown(count_rows(levels=(3,))),
+    "qroam": lambda: qroam_markdown(qroam_rows()),
     "table3": lambda: table3_markdown(run_routes(PAPER_ROUTES, seed=0)),
     "braket-cost": lambda: quito_device.braket_cost_markdown(quito_device.braket_cost_rows()),
     "quito": lambda: _quito(quito.run_quito((1, 2, 3), shots=4000, seed=0, bootstrap=100)),

@@ -145,38 +145,105 @@ def one_hot_ops(bits: tuple[int, ...], out: tuple[int, ...]) -> list[Op]:
     return ops
 
 
-def measured_unload_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, ...], free: tuple[int, ...],
-                        codes: list[int], n_values: int, clbits: tuple[int, ...], low_bits: int) -> list[Op]:
-    """Uncompute :func:`unary_qrom_ops` by measurement (Berry et al. 2019, arXiv:1902.02134, App. C;
-    Qualtran's ``QROAMClean`` adjoint). The data qubits, holding ``~code[i]`` once the final inversion
-    is undone (0 for padded indices), are measured in the X basis into ``clbits`` and reset: that
-    leaves the phase (-1)^(m . stored[i]), which is undone by a one-hot register over the
-    ``low_bits`` least significant index bits (on the ``free`` qubits, which must be clean) and a
-    unary iteration over the high bits applying, at leaf h, CZ(leaf, onehot[l]) conditioned on m_j
-    for every set bit j of stored[h 2^low_bits + l]. Cost (:func:`oracle_costs.measured_unload`):
-    2^low_bits - 2 + ~2^(n - low_bits) ANDs, against the unitary inverse's ~N."""
-    b = len(data)
-    k = 1 << low_bits
+def swap_permutation(k: int, low: int) -> list[int]:
+    """Which loaded item each of the k blocks holds after :func:`swap_network_ops` for low bits ``low``
+    (block 0 holds item ``low``)."""
+    perm = list(range(k))
+    for t in reversed(range(k.bit_length() - 1)):
+        if (low >> t) & 1:
+            for j in range(1 << t):
+                perm[j], perm[j + (1 << t)] = perm[j + (1 << t)], perm[j]
+    return perm
+
+
+def swap_network_ops(low: tuple[int, ...], blocks: tuple[tuple[int, ...], ...], helper: int) -> list[Op]:
+    """Bring block ``low`` (the index's s low bits, k = 2^s blocks) to block 0 by k - 1 controlled
+    register swaps. Each qubit swap is CX; AND into the clean ``helper``; CX; AND_DAG; CX: exact, 4 T."""
+    ops: list[Op] = []
+    for t in reversed(range(len(low))):
+        for j in range(1 << t):
+            for a, b in zip(blocks[j], blocks[j + (1 << t)]):
+                ops += [make_op("CX", (b, a)), make_op("AND", (low[t], a, helper)), make_op("CX", (helper, b)),
+                        make_op("AND_DAG", (low[t], a, helper)), make_op("CX", (b, a))]
+    return ops
+
+
+def qroam_load_ops(idx: tuple[int, ...], anc: tuple[int, ...], blocks: tuple[tuple[int, ...], ...], helper: int,
+                   codes: list[int], n_values: int) -> list[Op]:
+    """blocks[0] ^= code[index] by select-swap (Low, Kliuchnikov & Schaeffer 2018, arXiv:1812.00954;
+    Qualtran's ``QROAMClean``): a unary iteration over the index's high bits loads the k = len(blocks)
+    items of each leaf into the k blocks at once, then :func:`swap_network_ops` on the s low bits brings
+    the wanted one to blocks[0]. ceil(L/k) leaves and (k - 1) b controlled swaps: about 4 (L/k + b k) T
+    for (k - 1) b + 1 more qubits. The other blocks keep the leaf's items (uncomputed with the load).
+    Padded indices read the all-ones code (stored ``~code``, 0 for padding, inverted at the end)."""
+    k = len(blocks)
+    s = k.bit_length() - 1
+    b = len(blocks[0])
     pad = (1 << b) - 1
+
+    def leaf(h: int, ctrl: int | None) -> list[Op]:
+        out = []
+        for lo in range(k):
+            i = h * k + lo
+            stored = pad ^ codes[i] if i < n_values else 0
+            for j in range(b):
+                if (stored >> j) & 1:
+                    out.append(make_op("CX", (ctrl, blocks[lo][j])) if ctrl is not None else make_op("X", blocks[lo][j]))
+        return out
+
+    ops = unary_iteration(list(reversed(idx[s:])), anc, -(-n_values // k), leaf)
+    return ops + swap_network_ops(idx[:s], blocks, helper) + [make_op("X", q) for q in blocks[0]]
+
+
+def qroam_contents(codes: list[int], n_values: int, b: int, k: int):
+    """contents(i): the stored value each block holds for index i after a (select-swap) load of block
+    size k, before block 0's final inversion (0 for padded items)."""
+    pad = (1 << b) - 1
+
+    def contents(i: int) -> list[int]:
+        h, lo = divmod(i, k)
+        items = [pad ^ codes[h * k + j] if h * k + j < n_values else 0 for j in range(k)]
+        return [items[p] for p in swap_permutation(k, lo)]
+
+    return contents
+
+
+def measured_unload_ops(idx: tuple[int, ...], anc: tuple[int, ...], blocks: tuple[tuple[int, ...], ...],
+                        free: tuple[int, ...], contents, n_items: int, clbits: tuple[int, ...],
+                        low_bits: int) -> list[Op]:
+    """Uncompute a QROM load (:func:`unary_qrom_ops`, or :func:`qroam_load_ops` with all its blocks) by
+    measurement (Berry et al. 2019, arXiv:1902.02134, App. C; Qualtran's ``QROAMClean`` adjoint). Once
+    block 0's final inversion is undone every block holds ``contents(i)`` (0 for padded items); each
+    qubit is measured in the X basis into ``clbits`` (block by block) and reset, which leaves the phase
+    (-1)^(m . contents(i)). A one-hot register over the ``low_bits`` least significant index bits (on the
+    ``free`` qubits, which must be clean) and a unary iteration over the high bits undo it: at leaf h,
+    CZ(leaf, onehot[l]) conditioned on each measured bit whose content bit is set for index
+    h 2^low_bits + l, for the indices below ``n_items`` (beyond it every block holds 0). Cost
+    (:func:`oracle_costs.measured_unload`): 2^low_bits - 2 + ~n_items / 2^low_bits ANDs."""
+    b = len(blocks[0])
+    k = 1 << low_bits
     onehot = free[:k]
-    ops = [make_op("X", q) for q in data]
-    for j, q in enumerate(data):
-        ops += [make_op("MEAS_X", q, clbit=clbits[j]), make_op("PREP_Z", q)]
+    flat = [q for blk in blocks for q in blk]
+    ops = [make_op("X", q) for q in blocks[0]]
+    for c, q in zip(clbits, flat, strict=True):
+        ops += [make_op("MEAS_X", q, clbit=c), make_op("PREP_Z", q)]
     hot = one_hot_ops(idx[:low_bits], onehot)
 
     def leaf(h: int, ctrl: int | None) -> list[Op]:
         out = []
         for lo in range(k):
             i = (h << low_bits) + lo
-            stored = pad ^ codes[i] if i < n_values else 0
-            for j in range(b):
-                if (stored >> j) & 1:
-                    out.append(make_op("CZ", (ctrl, onehot[lo])) if ctrl is not None else make_op("Z", onehot[lo]))
-                    out[-1] = out[-1].with_condition(clbits[j])
+            if i >= n_items:
+                continue
+            for blk, value in enumerate(contents(i)):
+                for j in range(b):
+                    if (value >> j) & 1:
+                        op = make_op("CZ", (ctrl, onehot[lo])) if ctrl is not None else make_op("Z", onehot[lo])
+                        out.append(op.with_condition(clbits[blk * b + j]))
         return out
 
     high = list(reversed(idx[low_bits:]))
-    fix = unary_iteration(high, anc, -(-n_values // k), leaf)
+    fix = unary_iteration(high, anc, -(-n_items // k), leaf)
     return ops + hot + fix + list(inverse_ops(hot))
 
 
@@ -259,16 +326,19 @@ def _textbook_comparator(data: tuple[int, ...], eq: tuple[int, ...], flag: int, 
 # ---------------------------------------------------------------- whole circuits
 @dataclass(frozen=True)
 class OracleLayout:
-    """Qubits used by an oracle: idx (index), anc (unary iteration), data (values), eq (comparator), flag."""
+    """Qubits used by an oracle: idx (index), anc (unary iteration), data (values), eq (comparator), flag;
+    for a select-swap load, its blocks (``blocks[0]`` is ``data``) and helper."""
 
     idx: tuple[int, ...]
     anc: tuple[int, ...] = ()
     data: tuple[int, ...] = ()
     eq: tuple[int, ...] = ()
     flag: int | None = None
+    blocks: tuple[tuple[int, ...], ...] = ()  # select-swap QROAM: data and k - 1 more b-qubit blocks
+    helper: int | None = None  # the clean qubit the QROAM's controlled swaps use
 
 
-def _layout(b: CircuitBuilder, n_values: int, oracle: str, bits: int | None, flag: bool) -> OracleLayout:
+def _layout(b: CircuitBuilder, n_values: int, oracle: str, bits: int | None, flag: bool, block: int = 1) -> OracleLayout:
     n = index_qubits(n_values)
     idx = b.add_register("idx", n).qubits
     if oracle == "marked":
@@ -278,7 +348,9 @@ def _layout(b: CircuitBuilder, n_values: int, oracle: str, bits: int | None, fla
     data = b.add_register("data", bits).qubits
     eq = b.add_register("eq", max(bits - 1, 0)).qubits
     f = b.add_register("flag", 1).qubits[0]
-    return OracleLayout(idx, anc, data, eq, f)
+    extra = b.add_register("qroam", (block - 1) * bits + 1).qubits if block > 1 else ()
+    blocks = (data,) + tuple(extra[i * bits:(i + 1) * bits] for i in range(block - 1))
+    return OracleLayout(idx, anc, data, eq, f, blocks, extra[-1] if extra else None)
 
 
 def _oracle_ops(lay: OracleLayout, values: np.ndarray, threshold: float, oracle: str, q: Quantized | None,
@@ -286,10 +358,18 @@ def _oracle_ops(lay: OracleLayout, values: np.ndarray, threshold: float, oracle:
     if oracle == "marked":
         marked = np.flatnonzero(values < threshold)
         return marked_phase_ops(lay.idx, marked) if phase else marked_flip_ops(lay.idx, marked, lay.flag)
-    load = unary_qrom_ops(lay.idx, lay.anc, lay.data, q.codes.tolist(), len(values))
+    load = _load(lay, q, len(values))
     compare = comparator_ops(lay.data, lay.eq, lay.flag, q.threshold_code(threshold), phase=phase, style=comparator)
     # every ancilla returns to |0> (flip form: the flag keeps the answer)
     return load + compare + _unload(lay, q, len(values), uncompute, load, clbits)
+
+
+def _check_block(block, n_values: int) -> int:
+    n = index_qubits(n_values)
+    if not (is_int(block, 1) and block & (block - 1) == 0 and block <= 1 << n):
+        raise OracleError(f"qroam_block must be a power of two from 1 to 2^{n} = {1 << n} for {n_values} values, "
+                          f"got {block!r}")
+    return int(block)
 
 
 def _check_oracle(oracle: str, comparator: str = "chain", uncompute: str = "unitary") -> None:
@@ -301,22 +381,35 @@ def _check_oracle(oracle: str, comparator: str = "chain", uncompute: str = "unit
         raise OracleError(f"unknown QROM uncompute {uncompute!r}; allowed: {UNCOMPUTES}")
 
 
+def _load(lay: OracleLayout, q: Quantized, n_values: int) -> list[Op]:
+    """The QROM load: unary iteration, or select-swap when the layout has more than one block."""
+    if len(lay.blocks) > 1:
+        return qroam_load_ops(lay.idx, lay.anc, lay.blocks, lay.helper, q.codes.tolist(), n_values)
+    return unary_qrom_ops(lay.idx, lay.anc, lay.data, q.codes.tolist(), n_values)
+
+
 def _unload(lay: OracleLayout, q: Quantized, n_values: int, uncompute: str, load: list[Op], clbits) -> list[Op]:
-    """The QROM's uncompute: its unitary inverse, or by measurement into ``clbits`` (b of them)."""
+    """The QROM's uncompute: its unitary inverse, or by measurement into ``clbits`` (b per block)."""
     if uncompute == "unitary":
         return list(inverse_ops(load))
-    free = lay.eq + (lay.flag,) + lay.data
-    m = oracle_costs.best_low_bits(n_values, len(free))
-    return measured_unload_ops(lay.idx, lay.anc, lay.data, free, q.codes.tolist(), n_values, tuple(clbits), m)
+    blocks = lay.blocks or (lay.data,)
+    k = len(blocks)
+    free = lay.eq + (lay.flag,) + tuple(x for blk in blocks for x in blk) + ((lay.helper,) if lay.helper else ())
+    n_items = -(-n_values // k) * k
+    m = oracle_costs.best_low_bits(n_values, len(free), k)
+    return measured_unload_ops(lay.idx, lay.anc, blocks, free, qroam_contents(q.codes.tolist(), n_values, q.bits, k),
+                               n_items, tuple(clbits), m)
 
 
 def marking_oracle(values, threshold, *, oracle: str = "marked", phase: bool = True, bits: int | None = None,
-                   comparator: str = "chain", uncompute: str = "unitary") -> Circuit:
+                   comparator: str = "chain", uncompute: str = "unitary", qroam_block: int = 1) -> Circuit:
     """The threshold oracle alone. phase=True: |i> -> -|i> for marked i. phase=False: a flag qubit
     (register ``flag``) is XOR-ed with [v_i < threshold] (checkable by :func:`basis_simulate`).
     ``comparator``: the comparator oracle's comparison (COMPARATORS, see :func:`comparator_ops`);
     ``uncompute``: its QROM's uncompute, ``"unitary"`` or ``"measure"`` (:func:`measured_unload_ops`:
-    mid-circuit X measurements into b classical bits and feed-forward, which Braket cannot run)."""
+    mid-circuit X measurements into b classical bits per block and feed-forward, which Braket cannot run);
+    ``qroam_block``: k > 1 loads by select-swap (:func:`qroam_load_ops`, (k - 1) b + 1 more qubits;
+    :func:`oracle_costs.best_qroam_block` picks k under a qubit budget)."""
     _check_oracle(oracle, comparator, uncompute)
     if uncompute == "measure" and not phase:
         raise OracleError("uncompute='measure' needs phase=True: the flip form keeps the flag, whose qubits the "
@@ -326,19 +419,21 @@ def marking_oracle(values, threshold, *, oracle: str = "marked", phase: bool = T
     t = check_threshold(threshold)
     q = quantize(v, bits) if oracle == "comparator" else None
     b = CircuitBuilder(f"oracle_{oracle}")
-    lay = _layout(b, len(v), oracle, q.bits if q else None, flag=not phase)
-    clbits = b.add_clbits(q.bits) if q and uncompute == "measure" else ()
+    block = _check_block(qroam_block, len(v)) if q else 1
+    lay = _layout(b, len(v), oracle, q.bits if q else None, flag=not phase, block=block)
+    clbits = b.add_clbits(q.bits * block) if q and uncompute == "measure" else ()
     b.extend(_oracle_ops(lay, v, t, oracle, q, phase, comparator, uncompute, clbits))
     b.meta.update(n_values=len(v), threshold=t, oracle=oracle, bits=q.bits if q else None)
     return b.build()
 
 
 def grover_round(values, threshold, iterations: int, *, oracle: str = "marked", measure: bool = True,
-                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary") -> Circuit:
+                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary",
+                 qroam_block: int = 1) -> Circuit:
     """Superposition over the indices, ``iterations`` x (oracle + diffusion), then (optionally)
     Z-measurement of the index register into classical bits 0..n-1 (bit k = index qubit k)."""
     return GroverTemplate(values, iterations, oracle=oracle, measure=measure, bits=bits, comparator=comparator,
-                          uncompute=uncompute).circuit(threshold)
+                          uncompute=uncompute, qroam_block=qroam_block).circuit(threshold)
 
 
 class GroverTemplate:
@@ -350,7 +445,8 @@ class GroverTemplate:
     """
 
     def __init__(self, values, iterations: int, *, oracle: str = "marked", measure: bool = True,
-                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary") -> None:
+                 bits: int | None = None, comparator: str = "chain", uncompute: str = "unitary",
+                 qroam_block: int = 1) -> None:
         _check_oracle(oracle, comparator, uncompute)
         self.comparator, self.uncompute = comparator, uncompute
         if not is_int(iterations, 0):
@@ -360,7 +456,9 @@ class GroverTemplate:
         self.oracle, self.iterations, self.measure = oracle, int(iterations), measure
         self.q = quantize(self.values, bits) if oracle == "comparator" else None
         b = CircuitBuilder("template")
-        self.layout = _layout(b, len(self.values), oracle, self.q.bits if self.q else None, flag=False)
+        self.block = _check_block(qroam_block, len(self.values)) if self.q else 1
+        self.layout = _layout(b, len(self.values), oracle, self.q.bits if self.q else None, flag=False,
+                              block=self.block)
         self._regs = tuple(b.registers)
         self._n = b.num_qubits
         idx = self.layout.idx
@@ -369,9 +467,9 @@ class GroverTemplate:
         self._meas = [make_op("MEAS_Z", qb, clbit=c) for c, qb in enumerate(idx)] if measure else []
         self._clbits = len(self._meas)
         if oracle == "comparator":
-            self._load = unary_qrom_ops(idx, self.layout.anc, self.layout.data, self.q.codes.tolist(), len(self.values))
+            self._load = _load(self.layout, self.q, len(self.values))
             # measured uncompute: b classical bits per oracle call, after the index readout's n
-            n, nb = len(self._meas), self.q.bits
+            n, nb = len(self._meas), self.q.bits * self.block
             self._unloads = [_unload(self.layout, self.q, len(self.values), uncompute, self._load,
                                      range(n + it * nb, n + (it + 1) * nb)) for it in range(self.iterations)]
             self._clbits += self.iterations * nb if uncompute == "measure" else 0
@@ -391,6 +489,6 @@ class GroverTemplate:
         meta = dict(n_values=len(self.values), threshold=t, oracle=self.oracle, iterations=self.iterations,
                     marked=int(marked.size), marked_indices=tuple(marked.tolist()), n_qubits_index=len(lay.idx),
                     bits=self.q.bits if self.q else None, comparator=self.comparator if self.q else None,
-                    uncompute=self.uncompute if self.q else None)
+                    uncompute=self.uncompute if self.q else None, qroam_block=self.block if self.q else None)
         name = f"grover_{self.oracle}_N{len(self.values)}_k{self.iterations}"
         return Circuit(self._n, tuple(ops), self._regs, self._clbits, name, meta)

@@ -55,10 +55,17 @@ def unary_iteration(n_bits: int, n_leaves: int) -> Cost:
     return Cost(ands=ands, cx=2 + 6 * ands + sum(seconds))
 
 
-def qrom_load(n_values: int, stored_popcount: int) -> Cost:
-    """data ^= code[i] over L = n_values items: the unary iteration plus one CX per stored set bit."""
-    u = unary_iteration(index_bits(n_values), n_values)
-    return Cost(u.ands, 0, u.cx + stored_popcount)
+def qrom_load(n_values: int, stored_popcount: int, block: int = 1, b: int = 0) -> Cost:
+    """data ^= code[i] over L = n_values items: the unary iteration plus one CX per stored set bit.
+    block k > 1: select-swap (QROAM): the iteration over the high bits (ceil(L/k) leaves, each loading k
+    items; X gates when no high bits are left) and (k - 1) b controlled swaps of 1 AND and 9 CX each."""
+    if block == 1:
+        u = unary_iteration(index_bits(n_values), n_values)
+        return Cost(u.ands, 0, u.cx + stored_popcount)
+    high = index_bits(n_values) - (block.bit_length() - 1)
+    u = unary_iteration(high, -(-n_values // block))
+    swaps = (block - 1) * b
+    return Cost(u.ands + swaps, 0, u.cx + (stored_popcount if high else 0) + 9 * swaps)
 
 
 def one_hot(m: int) -> Cost:
@@ -69,18 +76,31 @@ def one_hot(m: int) -> Cost:
     return Cost(ands=ands, cx=(2 + 7 * ands) + (2 + ands))
 
 
-def measured_unload(n_values: int, m: int) -> Cost:
+def measured_unload(n_values: int, m: int, block: int = 1) -> Cost:
     """:func:`qfp_quantum.library.measured_unload_ops` with an m-bit one-hot register: the one-hot
-    and a unary iteration over the n - m high bits (its leaves are CZs: no CX, no T)."""
+    and a unary iteration over the n - m high bits (its leaves are CZs: no CX, no T) up to the items a
+    load of block size ``block`` fills (L rounded up to a multiple of it)."""
     n = index_bits(n_values)
-    return one_hot(m) + unary_iteration(n - m, -(-n_values // (1 << m)))
+    items = -(-n_values // block) * block
+    return one_hot(m) + unary_iteration(n - m, -(-items // (1 << m)))
 
 
-def best_low_bits(n_values: int, free_qubits: int) -> int:
+def best_low_bits(n_values: int, free_qubits: int, block: int = 1) -> int:
     """The one-hot width minimising the measured unload's ANDs within ``free_qubits`` one-hot qubits."""
     n = index_bits(n_values)
     options = [m for m in range(n + 1) if (1 << m) <= free_qubits]
-    return min(options, key=lambda m: (measured_unload(n_values, m).ands, m))
+    return min(options, key=lambda m: (measured_unload(n_values, m, block).ands, m))
+
+
+def free_qubits(b: int, block: int = 1) -> int:
+    """Clean qubits the measured unload may use for its one-hot register: the comparator's b - 1, the
+    flag, and every block's b (measured and reset), plus a select-swap load's helper."""
+    return 2 * b + (block - 1) * b + (1 if block > 1 else 0)
+
+
+def extra_qubits(b: int, block: int) -> int:
+    """Qubits a select-swap load of block size k adds to the unary QROM's: (k - 1) b + 1 (0 for k = 1)."""
+    return (block - 1) * b + 1 if block > 1 else 0
 
 
 def _trailing_zeros(code: int) -> int:
@@ -119,12 +139,27 @@ def marked_oracle(n_values: int, marked: int) -> Cost:
 
 
 def comparator_oracle(n_values: int, b: int, code: int, stored_popcount: int, *, comparator_style: str = "chain",
-                      uncompute: str = "unitary") -> Cost:
-    """QROM load + phase comparator + uncompute (unitary: the load again; measure: the measured
-    unload with the one-hot width qfp picks from the 2b qubits it frees)."""
-    load = qrom_load(n_values, stored_popcount)
-    unload = load if uncompute == "unitary" else measured_unload(n_values, best_low_bits(n_values, 2 * b))
+                      uncompute: str = "unitary", qroam_block: int = 1) -> Cost:
+    """QROM load (unary, or select-swap of block size ``qroam_block``) + phase comparator + uncompute
+    (unitary: the load again; measure: the measured unload with the one-hot width qfp picks from the
+    qubits it frees)."""
+    load = qrom_load(n_values, stored_popcount, qroam_block, b)
+    if uncompute == "unitary":
+        unload = load
+    else:
+        m = best_low_bits(n_values, free_qubits(b, qroam_block), qroam_block)
+        unload = measured_unload(n_values, m, qroam_block)
     return load + comparator(b, code, comparator_style) + unload
+
+
+def best_qroam_block(n_values: int, b: int, *, max_extra_qubits: int | None = None, uncompute: str = "measure",
+                     code: int = 1) -> int:
+    """The block size k (a power of two) that minimises the oracle's T count with at most
+    ``max_extra_qubits`` qubits beyond the unary QROM's (:func:`extra_qubits`; None: no limit)."""
+    options = [1 << s for s in range(index_bits(n_values) + 1)
+               if max_extra_qubits is None or extra_qubits(b, 1 << s) <= max_extra_qubits]
+    return min(options, key=lambda k: (comparator_oracle(n_values, b, code, 0, uncompute=uncompute,
+                                                         qroam_block=k).t_count, k))
 
 
 def grover_round(n_values: int, iterations: int, oracle: Cost) -> Cost:

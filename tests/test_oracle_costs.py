@@ -37,24 +37,26 @@ def _values(n: int, seed: int, repeats: bool) -> np.ndarray:
     return rng.integers(0, max(2, n // 2), n).astype(float) if repeats else rng.permutation(n).astype(float)
 
 
-def _formula(v: np.ndarray, t: float, comparator: str, uncompute: str, k: int) -> oc.Cost:
+def _formula(v: np.ndarray, t: float, comparator: str, uncompute: str, k: int, block: int = 1) -> oc.Cost:
     q = quantize(v)
     stored = sum(q.bits - bin(int(c)).count("1") for c in q.codes)
     orc = oc.comparator_oracle(len(v), q.bits, q.threshold_code(t), stored, comparator_style=comparator,
-                               uncompute=uncompute)
+                               uncompute=uncompute, qroam_block=block)
     return oc.grover_round(len(v), k, orc)
 
 
-@settings(max_examples=30, deadline=None)
+@settings(max_examples=40, deadline=None)
 @given(st.integers(2, 1024), st.integers(0, 2**16), st.booleans(), st.floats(0.0, 1.0), st.sampled_from(VARIANTS),
-       st.integers(1, 2))
-def test_cost_formulas_equal_the_counted_lowered_circuit(n, seed, repeats, quantile, variant, k):
+       st.integers(1, 2), st.integers(0, 4))
+def test_cost_formulas_equal_the_counted_lowered_circuit(n, seed, repeats, quantile, variant, k, log_block):
     """T, Toffoli (AND + CCX) and CNOT of a comparator round, from the formulas, equal the counts of
-    the logical-AND lowering into Clifford+T, for N = 2 ... 1024 (powers of two or not)."""
+    the logical-AND lowering into Clifford+T, for N = 2 ... 1024 (powers of two or not), with the unary
+    or a select-swap load of block size 2^0 ... 2^4."""
     v = _values(n, seed, repeats)
     t = float(np.quantile(v, quantile)) + 0.5
-    c = grover_round(v, t, k, oracle="comparator", comparator=variant[0], uncompute=variant[1])
-    f = _formula(v, t, *variant, k)
+    block = 1 << min(log_block, oc.index_bits(n))
+    c = grover_round(v, t, k, oracle="comparator", comparator=variant[0], uncompute=variant[1], qroam_block=block)
+    f = _formula(v, t, *variant, k, block)
     g = gate_counts(c, basis="clifford+t", strategy="logical-and")
     ands = lower(c, strategy="logical-and", basis=None).count_ops()
     assert (g.t_count, g.cnot_count) == (f.t_count, f.cx)
@@ -111,11 +113,46 @@ def test_comparator_on_every_input(bc, style):
         assert np.allclose(out, want)
 
 
+@settings(max_examples=40, deadline=None)
+@given(st.integers(2, 64), st.integers(0, 6), st.integers(0, 2**16), st.booleans(), st.floats(0.0, 1.0))
+def test_select_swap_load_marks_exactly_on_every_index(n, log_block, seed, repeats, quantile):
+    """The flip form with a select-swap load of any block size sets the flag exactly for the marked
+    indices, padded ones never, every ancilla back to 0 (basis simulation over all 2^n indices)."""
+    v = _values(n, seed, repeats)
+    t = float(np.quantile(v, quantile)) + 0.5
+    block = 1 << min(log_block, oc.index_bits(n))
+    c = marking_oracle(v, t, oracle="comparator", phase=False, qroam_block=block)
+    ni = oc.index_bits(n)
+    x = np.arange(1 << ni)
+    marked = np.array([i < n and v[i] < t for i in x.tolist()], dtype=np.int64)
+    assert np.array_equal(basis_simulate(c, x), x | (marked << c.register("flag").qubits[0]))
+
+
+def test_qroam_tradeoff_table_is_the_code_and_saves_t():
+    from pathlib import Path
+
+    from qfp_app.count_table import qroam_markdown, qroam_rows
+    from qfp_app.readme import sections
+
+    rows = qroam_rows()
+    assert all(r["t_count"] == r["t_formula"] for r in rows)
+    best = min(rows, key=lambda r: r["t_count"])
+    assert best["block"] == oc.best_qroam_block(256, 9) and best["t_count"] < rows[0]["t_count"] / 2
+    assert [r["qubits"] - rows[0]["qubits"] for r in rows] == [r["extra_qubits"] for r in rows]
+    assert oc.best_qroam_block(256, 9, max_extra_qubits=10) == 2 and oc.best_qroam_block(256, 9, max_extra_qubits=0) == 1
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert sections(readme)["qroam"] == qroam_markdown(rows)
+
+
 def test_unknown_variants_are_refused():
     with pytest.raises(OracleError, match=r"unknown comparator style 'fast'; allowed: \('chain', 'textbook'\)"):
         grover_round([1.0, 2.0], 1.5, 1, oracle="comparator", comparator="fast")
     with pytest.raises(OracleError, match=r"unknown QROM uncompute 'magic'; allowed: \('unitary', 'measure'\)"):
         marking_oracle([1.0, 2.0], 1.5, oracle="comparator", uncompute="magic")
+    with pytest.raises(OracleError, match=r"qroam_block must be a power of two from 1 to 2\^2 = 4 for 3 values, got 3"):
+        grover_round([1.0, 2.0, 3.0], 1.5, 1, oracle="comparator", qroam_block=3)
+    with pytest.raises(OracleError, match="got 8"):
+        marking_oracle([1.0, 2.0, 3.0], 1.5, oracle="comparator", qroam_block=8)
     with pytest.raises(OracleError, match="uncompute='measure' needs phase=True"):
         marking_oracle([1.0, 2.0], 1.5, oracle="comparator", phase=False, uncompute="measure")
 
@@ -126,20 +163,21 @@ def _index_state(n_index: int, seed: int) -> np.ndarray:
     return psi / np.linalg.norm(psi)
 
 
-@pytest.mark.parametrize("n", [2, 3, 4, 5, 7, 8])
-def test_measured_uncompute_is_exact_for_every_outcome(n):
-    """For every pattern of the X-measurement outcomes, the measured-uncompute oracle maps a random
-    index state to the phase-marked one with every ancilla clean (state-vector reference, outcomes forced)."""
+@pytest.mark.parametrize("n, block", [(2, 1), (3, 1), (4, 1), (5, 1), (7, 1), (8, 1), (4, 2), (5, 2), (3, 4)])
+def test_measured_uncompute_is_exact_for_every_outcome(n, block):
+    """For every pattern of the X-measurement outcomes, the measured-uncompute oracle (unary or select-swap
+    load) maps a random index state to the phase-marked one with every ancilla clean (state vector,
+    outcomes forced)."""
     v = _values(n, n, repeats=False)
     t = float(n // 2) + 0.5
-    c = marking_oracle(v, t, oracle="comparator", uncompute="measure")
+    c = marking_oracle(v, t, oracle="comparator", uncompute="measure", qroam_block=block)
     ni = max(1, int(np.ceil(np.log2(n))))
     psi = _index_state(ni, n)
     full = np.zeros(1 << c.num_qubits, complex)
     full[: 1 << ni] = psi
     want = psi * np.array([-1.0 if i < n and v[i] < t else 1.0 for i in range(1 << ni)])
     meas = [k for k, op in enumerate(c.ops) if GATES[op.name].kind == "measure"]
-    assert len(meas) == quantize(v).bits
+    assert len(meas) == quantize(v).bits * block
     for bits in itertools.product((0, 1), repeat=len(meas)):
         out, _ = simulate(c, initial=full, forced=dict(zip(meas, bits)))
         got = out[: 1 << ni]
@@ -188,8 +226,8 @@ def _with_ancillas(qc, n_index: int):
     return out
 
 
-@pytest.mark.parametrize("n", [4, 6, 8, 16])
-@pytest.mark.parametrize("variant", VARIANTS)
+@pytest.mark.parametrize("n, variant", [(n, v) for n in (4, 6, 8, 16) for v in VARIANTS]
+                         + [(n, v) for n in (4, 6, 8) for v in (("chain", "unitary", 4), ("chain", "measure", 2))])
 def test_qcec_comparator_oracle_equals_the_marked_oracle(n, variant):
     """MQT QCEC: the clean-ancilla lowering of the comparator oracle (the measured uncompute deferred into
     controlled gates by tests/deferred.py) equals the marked oracle built from the classical marked set;
@@ -198,8 +236,9 @@ def test_qcec_comparator_oracle_equals_the_marked_oracle(n, variant):
     ni = int(np.ceil(np.log2(n)))
     for t, ok in ((float(n // 4) + 0.5, True), (float(n // 4) + 1.5, False)):
         ref = emit(marking_oracle(v, float(n // 4) + 0.5, oracle="marked"), "qiskit")
-        c = lower(marking_oracle(v, t, oracle="comparator", comparator=variant[0], uncompute=variant[1]),
-                  strategy="clean-ancilla", basis="clifford+t")
+        block = min(variant[2] if len(variant) > 2 else 1, 1 << ni)
+        c = lower(marking_oracle(v, t, oracle="comparator", comparator=variant[0], uncompute=variant[1],
+                                 qroam_block=block), strategy="clean-ancilla", basis="clifford+t")
         if variant[1] == "measure":
             c = defer_measurements(c)
         res = qcec.verify(ref, _with_ancillas(emit(c, "qiskit"), ni))
@@ -214,6 +253,7 @@ def test_headline_comparator_round_at_256(t_cnot_rows):
     best = pick[(256, "comparator-measured", "qfp:logical-and")]
     assert pick[(256, "comparator", "qiskit:O3")] >= 5 * best
     assert best < pick[(256, "comparator", "qfp:logical-and")] < pick[(256, "comparator-textbook", "qfp:logical-and")]
+    assert pick[(256, "comparator-qroam", "qfp:logical-and")] < best / 2
     assert pick[(256, "marked", "qfp:logical-and")] <= 1560
 
 
@@ -236,6 +276,8 @@ def test_costs_against_qualtrans_own_bloqs(row):
     if L & (L - 1) == 0:
         assert oc.qrom_load(L, 0).ands == row["qrom"]["and_bloq"] == row["qroam_clean_k1"]["and_bloq"]
         assert unlimited == row["qroam_clean_adjoint"]["toffoli"]
+        k, q = row["qroam_clean_default_block"], row["qroam_clean_default"]  # select-swap at Qualtran's block
+        assert oc.qrom_load(L, 0, k, b).t_count == q["t"] + 4 * q["and_bloq"]
     else:
         assert 0 < oc.qrom_load(L, 0).ands - row["qrom"]["and_bloq"] <= n - 2
 

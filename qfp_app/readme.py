@@ -18,6 +18,7 @@ from . import (
     packing_study,
     quito,
     quito_device,
+    sdk_sweep,
     shots_iterations,
 )
 from .count_table import count_rows, markdown, qroam_markdown, qroam_rows
@@ -40,6 +41,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
                                              lambda rows, d: noise_tolerance.markdown(rows, d["published_p2"])),
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
     "crossover": lambda: _from_results("crossover", lambda rows, d: crossover.markdown(d)),
+    "sdk-sweep": lambda: sdk_sweep.summary_markdown(load_results("compare")),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

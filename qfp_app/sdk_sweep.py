@@ -108,11 +108,13 @@ def classical_min_times(sizes, seed: int = 0) -> list[dict]:
     return out
 
 
-def write(rows: list[dict], classical: list[dict], out: Path, *, dh_rounds: dict[int, float] | None = None) -> list[Path]:
-    """CSV + JSON (with versions, machine and date) + four PNG plots."""
+def write(rows: list[dict], classical: list[dict], out: Path, *, dh_rounds: dict[int, float] | None = None,
+          command: str = "scripts/compare_sdks.py", seconds: float | None = None) -> list[Path]:
+    """CSV + JSON (with versions, machine, date, the command and its wall time) + four PNG plots."""
     plt = pyplot
     files = [write_csv(rows, out / "compare.csv", first=("N", "oracle", "kind", "framework")),
-             write_json({**provenance(), "rows": rows, "classical_min": classical}, out / "compare.json")]
+             write_json({"provenance": provenance(), "command": command, "seconds": seconds, "rows": rows,
+                         "classical_min": classical}, out / "compare.json")]
 
     def plot(name, kind, ykey, title, ylabel, logy=True, oracle=None):
         fig, ax = plt.subplots(figsize=(7, 4.2), dpi=110)
@@ -166,3 +168,43 @@ def durr_hoyer_rounds(sizes, runs: int = 50, seed: int = 0) -> dict[int, float]:
     rng = np.random.default_rng(seed)
     return {n: float(np.mean([minimum(rng.normal(size=n), seed=int(rng.integers(2**31))).circuits
                               for _ in range(runs)])) for n in sizes}
+
+
+def _fmt_s(t: float) -> str:
+    return f"{t * 1e6:.3g} µs" if t < 1e-3 else f"{t * 1e3:.3g} ms" if t < 1 else f"{t:.3g} s"
+
+
+def summary_markdown(data: dict) -> str:
+    """The README's cross-SDK summary at the sweep's largest N, from a compare.json: a shot batch on every
+    backend, one round per modality, the fault-tolerant estimates, the comparator round against Qiskit
+    O3, and the classical minimum timed on the same machine."""
+    rows = data["rows"]
+    n = max(r["N"] for r in rows)
+    at = [r for r in rows if r["N"] == n]
+    oracles = list(dict.fromkeys(r["oracle"] for r in at))
+    get = {(r["oracle"], r["kind"], r["framework"]): r for r in at}
+    shots = next(r["shots"] for r in at if r["kind"] == "simulate")
+    lines = [f"| N = {n} | " + " | ".join(oracles) + " |", "|---|" + "---|" * len(oracles)]
+    sims = list(dict.fromkeys(r["framework"] for r in at if r["kind"] == "simulate"))
+    for b in sims:
+        cells = []
+        for o in oracles:
+            r = get[(o, "simulate", b)]
+            cells.append("refused" if "refused" in r else _fmt_s(r["seconds"]))
+        lines.append(f"| {shots} shots on {b} | " + " | ".join(cells) + " |")
+    for prof in dict.fromkeys(r["framework"] for r in at if r["kind"] == "modality"):
+        lines.append(f"| one round on {prof} (critical path) | "
+                     + " | ".join(_fmt_s(get[(o, "modality", prof)]["critical_path_s"]) for o in oracles) + " |")
+    for fw in dict.fromkeys(r["framework"] for r in at if r["kind"] == "fault-tolerant"):
+        cells = [f"{r['logical_qubits']} / {r['physical_qubits']:,} qubits, d = {r['code_distance']}, "
+                 f"{_fmt_s(r['runtime_s'])}" for r in (get[(o, "fault-tolerant", fw)] for o in oracles)]
+        lines.append(f"| {fw} (logical / physical, distance, runtime) | " + " | ".join(cells) + " |")
+    for fw in ("qfp:logical-and", "qiskit:O3"):
+        lines.append(f"| T count, {fw} | " + " | ".join(str(get[(o, "counts", fw)]["t_count"]) for o in oracles) + " |")
+    classical = {c["method"]: c["seconds"] for c in data["classical_min"] if c["N"] == n}
+    prov = data["provenance"]
+    took = f" in {data['seconds'] / 60:.1f} min" if data.get("seconds") else ""
+    return ("\n".join(lines) + f"\n\nClassical minimum of {n} values on the same machine: "
+            + ", ".join(f"{m} {_fmt_s(t)}" for m, t in classical.items())
+            + f". Made by `{data['command']}`{took} on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
+              f"{prov['date_utc']} UTC.\n")

@@ -8,6 +8,8 @@ Writes OUT/compare.csv, OUT/compare.json (with versions and machine) and four PN
 from __future__ import annotations
 
 import argparse
+import sys
+import time
 from pathlib import Path
 
 from rich.progress import Progress
@@ -25,10 +27,13 @@ def main(argv=None) -> int:
     sizes = (4, 8) if args.quick else (4, 8, 16, 32, 64, 128, 256)
     levels = (0, 3) if args.quick else (0, 1, 2, 3)
     shots = 200 if args.quick else args.shots
+    t0 = time.perf_counter()
     with Progress() as bar:
         task = bar.add_task("sweep (N x oracle)", total=len(sizes) * 2)
         rows = sweep(sizes, shots=shots, qiskit_levels=levels, ft=not args.no_ft, progress=lambda: bar.advance(task))
-    files = write(rows, classical_min_times(sizes), Path(args.out), dh_rounds=durr_hoyer_rounds(sizes, 20 if args.quick else 100))
+    command = "scripts/compare_sdks.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    files = write(rows, classical_min_times(sizes), Path(args.out), dh_rounds=durr_hoyer_rounds(sizes, 20 if args.quick else 100),
+                  command=command.strip(), seconds=time.perf_counter() - t0)
     print("wrote", ", ".join(str(f) for f in files))
     return 0
 

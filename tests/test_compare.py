@@ -19,7 +19,13 @@ def test_compare_sdks_quick(tmp_path):
                          capture_output=True, text=True, timeout=600, cwd=root)
     assert res.returncode == 0, res.stderr[-2000:]
     data = json.loads((tmp_path / "compare.json").read_text())
-    assert data["versions"]["qiskit"] and data["versions"]["cirq-core"] and data["machine"]["cpus"] >= 1
+    prov = data["provenance"]
+    assert prov["versions"]["qiskit"] and prov["versions"]["cirq-core"] and prov["machine"]["cpus"] >= 1
+    assert data["command"].startswith("scripts/compare_sdks.py --quick") and data["seconds"] > 0
+    from qfp_app.sdk_sweep import summary_markdown
+
+    text = summary_markdown(data)  # the README's summary renders from any run's JSON
+    assert "| 200 shots on emulator |" in text and "| T count, qiskit:O3 |" in text and "N = 8" in text
     rows = data["rows"]
     kinds = {r["kind"] for r in rows}
     assert kinds == {"emit", "counts", "simulate", "modality", "fault-tolerant"}
@@ -64,3 +70,19 @@ def test_classical_baseline_rows():
     rows = classical_min_times((4, 64))
     assert {(r["N"], r["method"]) for r in rows} == {(n, m) for n in (4, 64)
                                                      for m in ("python loop", "built-in min", "numpy.argmin")}
+
+
+def test_readme_sdk_summary_is_the_committed_sweep():
+    """The README's cross-SDK numbers are rendered from the committed full sweep (results/compare.json),
+    and the sweep's deterministic parts still hold: its N = 256 gate counts are what the counters give."""
+    from qfp_app.readme import sections
+    from qfp_app.sdk_sweep import summary_markdown
+
+    root = Path(__file__).resolve().parents[1]
+    data = json.loads((root / "results" / "compare.json").read_text())
+    assert sections((root / "README.md").read_text())["sdk-sweep"] == summary_markdown(data)
+    values = np.random.default_rng(0).permutation(4).astype(float)  # the sweep's first draw
+    by = {(r["oracle"], r["framework"]): r for r in data["rows"] if r["kind"] == "counts" and r["N"] == 4}
+    for oracle in ("marked", "comparator"):
+        ref = gate_counts(grover_round(values, 1.0, 1, oracle=oracle), basis="clifford+t")
+        assert by[(oracle, "qfp:logical-and")]["t_count"] == ref.t_count

@@ -69,6 +69,10 @@ def _builders():
         "comparator-oracle": marking_oracle([3.0, 1.0, 2.0], 2.5, oracle="comparator"),
         "grover-marked": grover_round(v, 3.5, 2, measure=False),
         "grover-comparator": grover_round([3.0, 1.0, 2.0], 2.5, 1, oracle="comparator", measure=False),
+        "grover-comparator-textbook": grover_round([3.0, 1.0, 2.0], 2.5, 1, oracle="comparator", comparator="textbook",
+                                                   measure=False),
+        "grover-comparator-qroam": grover_round([3.0, 1.0, 2.0], 2.5, 1, oracle="comparator", qroam_block=2,
+                                                measure=False),
         "grover-marked-lowered": lower(grover_round(v + [0.0, 9.0, 2.0], 3.5, 1, measure=False),
                                        strategy="clean-ancilla", basis="paper"),
     }
@@ -198,6 +202,9 @@ def _qasm_programs():
     out["lowered-feed-forward"] = lower(grover_round([3.0, 1.0, 4.0, 1.0, 0.0, 2.0, 8.0, 9.0], 2.0, 1),
                                         strategy="logical-and", basis="paper")
     out["measured-comparator"] = grover_round([3.0, 1.0, 2.0, 0.5, 7.0], 2.5, 1, oracle="comparator")
+    out["measured-uncompute"] = grover_round([3.0, 1.0, 2.0, 0.5, 7.0], 2.5, 1, oracle="comparator", uncompute="measure")
+    out["measured-qroam"] = grover_round([3.0, 1.0, 2.0, 0.5, 7.0], 2.5, 2, oracle="comparator", uncompute="measure",
+                                         qroam_block=4)
     return out
 
 

@@ -10,6 +10,9 @@ Oracle styles:
   data register, a comparator against the classical threshold code computes [code < threshold]
   into one qubit, Z on it kicks the phase, then comparator and QROM are uncomputed, leaving every
   ancilla clean (``comparator="chain"``, the default, or the older ``"textbook"`` comparison).
+  ``uncompute="measure"`` uncomputes the QROM by X measurement and a phase fix-up (mid-circuit
+  measurement and feed-forward); ``qroam_block=k`` loads by select-swap. Costs of every piece:
+  :mod:`qfp_quantum.oracle_costs`.
 """
 
 from __future__ import annotations

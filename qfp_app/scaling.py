@@ -32,6 +32,26 @@ def scaling_rows(sizes=(4, 16, 64, 256, 1024, 4096), runs: int = 200, seed: int 
     return rows
 
 
+def calls_cell(N: int, seed: int) -> dict:
+    """One sweep cell (qfp_app.sweeps): a Dürr-Høyer run on N normal values drawn from ``seed``."""
+    rng = np.random.default_rng(seed)
+    v = rng.normal(size=N)
+    res = minimum(v, seed=int(rng.integers(2**31)))
+    return {"calls_to_min": res.calls_to_best, "oracle_calls": res.oracle_calls, "found": bool(v[res.index] == v.min())}
+
+
+def summarize_cells(cells: list[dict]) -> list[dict]:
+    """Rows of :func:`calls_cell` (a sweep over N and seeds) -> one row per N, as :func:`scaling_rows` gives."""
+    out = []
+    for n in sorted({c["N"] for c in cells}):
+        sel = [c for c in cells if c["N"] == n]
+        calls = [c["calls_to_min"] for c in sel]
+        out.append({"N": n, "runs": len(sel), "mean_calls_to_min": float(np.mean(calls)),
+                    "std_calls_to_min": float(np.std(calls)), "budget": durr_hoyer_budget(n),
+                    "success_rate": sum(c["found"] for c in sel) / len(sel)})
+    return out
+
+
 def fit(rows: list[dict], large_n: int = 256) -> dict:
     """Power-law exponents of mean calls vs N (log-log least squares) over all sizes and over
     N >= ``large_n``, and the largest calls / sqrt(N). Small lists are often solved by k = 0 rounds,

@@ -42,7 +42,7 @@ def noise_for(level):
 
 
 @dataclass
-class _CountingFinder:
+class CountingFinder:
     """Dürr-Høyer on the noisy emulator, summing oracle calls and calls-to-minimum over extract-mins."""
 
     noise: object
@@ -63,7 +63,7 @@ def run_cell(route: str, level, seed: int) -> dict:
     """One quantum Dijkstra run: route (paper route name), level (p2, IDEAL or DEPOLARIZED), seed."""
     mesh = paper_route(route).mesh(seed=0)
     best = shortest_path(mesh).cost_kg
-    finder = _CountingFinder(noise_for(level), np.random.default_rng(seed))
+    finder = CountingFinder(noise_for(level), np.random.default_rng(seed))
     sp = shortest_path(mesh, "minfinder", min_finder=finder)
     return {"route": route, "level": str(level), "p2": level if isinstance(level, float) else None, "seed": seed,
             "optimal": bool(abs(sp.cost_kg - best) <= 1e-9 * best), "regret_kg": float(sp.cost_kg - best),

@@ -12,6 +12,7 @@ from pathlib import Path
 from qfp_graph import PAPER_ROUTES
 
 from . import (
+    baselines,
     crossover,
     emulator_validation,
     noise_tolerance,
@@ -42,6 +43,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
     "crossover": lambda: _from_results("crossover", lambda rows, d: crossover.markdown(d)),
     "sdk-sweep": lambda: sdk_sweep.summary_markdown(load_results("compare")),
+    "baselines": lambda: baselines.markdown(load_results("baselines")["summary"], load_results("baselines")),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

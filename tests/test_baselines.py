@@ -3,23 +3,20 @@ hold what the policies are (greedy is Dijkstra: no regret, Dijkstra's expansions
 table is the committed run, some of whose episodes are replayed here."""
 
 import json
-import sys
 from pathlib import Path
 
 import pytest
 
 from qfp_app import baselines as bl
 
+from .scripts import load_script
+
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_quick_baselines_through_the_script(tmp_path):
     pytest.importorskip("sb3_contrib")
-    sys.path.insert(0, str(ROOT / "scripts"))
-    try:
-        import baselines as script
-    finally:
-        sys.path.pop(0)
+    script = load_script("baselines")
     assert script.main(["--quick", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "baselines.json").read_text())
     rows = data["rows"]

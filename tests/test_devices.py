@@ -25,6 +25,8 @@ from qfp_quantum.devices.ibm import IbmDevice
 from qfp_quantum.ir import CircuitBuilder
 from qfp_quantum.modalities import estimate
 
+from .scripts import load_script
+
 pytest.importorskip("qiskit_ibm_runtime")
 ROOT = Path(__file__).resolve().parents[1]
 BOGUS_NOISE = {"simulator": {"noise_model": {"errors": [{"type": "qerror", "operations": ["x"], "instructions": [
@@ -298,11 +300,7 @@ def test_cli_lists_status_and_errors(offline, capsys):
 
 
 def test_quito_script_dry_run_and_confirmation(offline, tmp_path, capsys):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    try:
-        import quito_on_device as script
-    finally:
-        sys.path.pop(0)
+    script = load_script("quito_on_device")
     assert script.main(["--dry-run"]) == 0 and "dry run: ibm:fake_quito" in capsys.readouterr().out
     assert not dv.list_records()
     assert script.main(["--shots", "300", "--out", str(tmp_path / "out")]) == 0

@@ -2,7 +2,6 @@
 (and on the GPU path too where a GPU build sees one)."""
 
 import csv
-import sys
 from pathlib import Path
 
 import numpy as np
@@ -10,6 +9,8 @@ import pytest
 
 from qfp_quantum import grover_round, run
 from qfp_quantum.backends import BACKENDS, GPU_BACKENDS, check_device, gpu_available
+
+from .scripts import load_script
 
 ROOT = Path(__file__).resolve().parents[1]
 C = grover_round(np.r_[1.0, 0.0, 1.0, 1.0], 0.5, 1)
@@ -38,11 +39,7 @@ def test_device_must_be_cpu_or_gpu():
 
 
 def test_gpu_check_script_quick(tmp_path, capsys):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    try:
-        import gpu_check as script
-    finally:
-        sys.path.pop(0)
+    script = load_script("gpu_check")
     assert script.main(["--quick", "--out", str(tmp_path)]) == 0
     rows = list(csv.DictReader(open(tmp_path / "gpu_check.csv")))
     from qfp_app.gpu_check import METHODS, devices_for

@@ -28,6 +28,7 @@ from qfp_quantum.ir import CircuitBuilder
 from qfp_quantum.library import comparator_ops
 
 from .deferred import defer_measurements
+from .scripts import load_script
 
 VARIANTS = [("chain", "unitary"), ("textbook", "unitary"), ("chain", "measure")]
 
@@ -317,18 +318,13 @@ def test_crossover_counts_are_the_counted_circuits():
 
 def test_crossover_quick_and_the_committed_run(tmp_path):
     import json
-    import sys
     from pathlib import Path
 
     from qfp_app import crossover as cx
     from qfp_app.readme import SECTIONS, sections
 
     root = Path(__file__).resolve().parents[1]
-    sys.path.insert(0, str(root / "scripts"))
-    try:
-        import crossover as script
-    finally:
-        sys.path.pop(0)
+    script = load_script("crossover")
     assert script.main(["--quick", "--out", str(tmp_path)]) == 0
     quick = json.loads((tmp_path / "crossover.json").read_text())
     assert {r["N"] for r in quick["rows"]} == set(cx.SIZES[:6]) and (tmp_path / "crossover.png").exists()

@@ -14,6 +14,8 @@ import pytest
 
 from qfp_app.sweeps import Grid, SweepError, cell_key, make_executor, run_sweep
 
+from .scripts import load_script
+
 ROOT = Path(__file__).resolve().parents[1]
 CALLS = Grid("calls", "qfp_app.scaling:calls_cell", {"N": [16, 64, 256]}, seeds=3)
 
@@ -109,11 +111,7 @@ def test_errors_are_specific(tmp_path):
 
 
 def test_scaling_script_runs_through_the_runner(tmp_path):
-    sys.path.insert(0, str(ROOT / "scripts"))
-    try:
-        import minfind_scaling as script
-    finally:
-        sys.path.pop(0)
+    script = load_script("minfind_scaling")
     assert script.main(["--quick", "--runs", "4", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "minfind_scaling.json").read_text())
     assert [r["N"] for r in data["rows"]] == [4, 16, 64, 256] and all(r["runs"] == 4 for r in data["rows"])

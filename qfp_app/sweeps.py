@@ -79,8 +79,9 @@ def resolve(fn: str) -> Callable:
 
 
 def run_cell(fn: str, cell: dict) -> dict:
-    """One cell: ``fn(**cell)`` with the parameters in front of the results (what every engine runs)."""
-    return {**cell, **resolve(fn)(**cell)}
+    """One cell: ``fn(**cell)``'s results with the cell's parameters (what every engine runs); a result
+    named like a parameter does not replace it, so a row always says which cell it is."""
+    return {**resolve(fn)(**cell), **cell}
 
 
 class RayExecutor(Executor):
@@ -153,11 +154,9 @@ def _append(path: Path, row: dict) -> None:
         os.fsync(fh.fileno())
 
 
-def run_sweep(grid: Grid, out_dir, *, executor: Executor | None = None, progress=None,
-              max_cells: int | None = None) -> list[dict]:
+def run_sweep(grid: Grid, out_dir, *, executor: Executor | None = None, progress=None) -> list[dict]:
     """Run every cell of ``grid`` not already in ``OUT/NAME.jsonl``; returns all rows in grid order.
-    ``progress(done, failed, remaining)`` is called as cells finish. ``max_cells``: stop after that many
-    new cells (a deliberately partial run)."""
+    ``progress(done, failed, remaining)`` is called as cells finish."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     stream, failed_path = out / f"{grid.name}.jsonl", out / f"{grid.name}.failed.jsonl"
@@ -172,8 +171,6 @@ def run_sweep(grid: Grid, out_dir, *, executor: Executor | None = None, progress
     resolve(grid.fn)  # fail before any work if the function cannot be found
     done = {cell_key(_params(r, grid)): r for r in _read_jsonl(stream)}
     todo = [c for c in grid.cells() if cell_key(c) not in done]
-    if max_cells is not None:
-        todo = todo[:max_cells]
     failures = 0
 
     def finished(cell: dict, row: dict | None, err: BaseException | None) -> None:

@@ -149,7 +149,9 @@ def summarize(rows: list[dict], paper: set[str]) -> list[dict]:
     return out
 
 
-def markdown(summary: list[dict], data: dict) -> str:
+def markdown(data: dict) -> str:
+    """The table of a baselines.json (its summary rows), with what made it."""
+    summary = data["summary"]
     lines = ["| policy | routes | episodes (reached the destination) | expansions / Dijkstra's | fuel regret % | return "
              "| oracle calls to each minimum |", "|---|---|---|---|---|---|---|"]
     for s in summary:

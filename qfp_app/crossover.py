@@ -42,7 +42,7 @@ def code_bits(n_values: int) -> int:
     return max(1, math.ceil(math.log2(n_values + 1)))
 
 
-def qubits(n_values: int, construction: str = "unary", block: int = 1) -> int:
+def qubits(n_values: int, block: int = 1) -> int:
     """Logical qubits of one measured-uncompute comparator iteration: index n, unary ancillas n, data b,
     comparator b - 1, flag 1, the diffusion's AND ladder n - 2; QROAM adds (block - 1) b + 1."""
     n, b = oc.index_bits(n_values), code_bits(n_values)
@@ -59,7 +59,7 @@ def iteration_counts(n_values: int, construction: str = "unary", code: int = 1) 
     orc = oc.comparator_oracle(n_values, b, code, n_values * b // 2, uncompute="measure", qroam_block=block)
     it = orc + oc.diffusion(n_values)
     return {"t_count": it.t_count, "toffolis": it.toffolis, "measurements": it.ands + b * block,  # AND_DAGs + X readouts
-            "qubits": qubits(n_values, construction, block), "block": block, "bits": b}
+            "qubits": qubits(n_values, block), "block": block, "bits": b}
 
 
 def calls_model(sizes=(4, 16, 64, 256, 1024, 4096), runs: int = 100, seed: int = 0) -> dict:

@@ -43,7 +43,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "shots-iterations": lambda: _from_results("shots_iterations", _shots),
     "crossover": lambda: _from_results("crossover", lambda rows, d: crossover.markdown(d)),
     "sdk-sweep": lambda: sdk_sweep.summary_markdown(load_results("compare")),
-    "baselines": lambda: baselines.markdown(load_results("baselines")["summary"], load_results("baselines")),
+    "baselines": lambda: baselines.markdown(load_results("baselines")),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

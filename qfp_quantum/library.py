@@ -122,18 +122,13 @@ def unary_iteration(bits: list[int], anc: tuple[int, ...], n_leaves: int, leaf) 
 
 def unary_qrom_ops(idx: tuple[int, ...], anc: tuple[int, ...], data: tuple[int, ...], codes: list[int],
                    n_values: int) -> list[Op]:
-    """data ^= code[index] by unary iteration over the index (:func:`unary_iteration`).
+    """data ^= code[index] by unary iteration over the index (:func:`unary_iteration`): the select-swap
+    load of :func:`qroam_load_ops` with one block, so no swaps and no helper.
 
     Padded indices (>= n_values) must read the all-ones code; rather than visit them, the leaves
     load ``~code`` and the register is inverted at the end, so subtrees lying wholly beyond
     ``n_values`` are skipped. ``len(anc) == len(idx)``."""
-    pad = (1 << len(data)) - 1
-
-    def leaf(i: int, ctrl: int) -> list[Op]:
-        stored = pad ^ codes[i]
-        return [make_op("CX", (ctrl, data[j])) for j in range(len(data)) if (stored >> j) & 1]
-
-    return unary_iteration(list(reversed(idx)), anc, n_values, leaf) + [make_op("X", q) for q in data]
+    return qroam_load_ops(idx, anc, (data,), None, codes, n_values)
 
 
 def one_hot_ops(bits: tuple[int, ...], out: tuple[int, ...]) -> list[Op]:
@@ -171,8 +166,8 @@ def swap_network_ops(low: tuple[int, ...], blocks: tuple[tuple[int, ...], ...], 
     return ops
 
 
-def qroam_load_ops(idx: tuple[int, ...], anc: tuple[int, ...], blocks: tuple[tuple[int, ...], ...], helper: int,
-                   codes: list[int], n_values: int) -> list[Op]:
+def qroam_load_ops(idx: tuple[int, ...], anc: tuple[int, ...], blocks: tuple[tuple[int, ...], ...],
+                   helper: int | None, codes: list[int], n_values: int) -> list[Op]:
     """blocks[0] ^= code[index] by select-swap (Low, Kliuchnikov & Schaeffer 2018, arXiv:1812.00954;
     Qualtran's ``QROAMClean``): a unary iteration over the index's high bits loads the k = len(blocks)
     items of each leaf into the k blocks at once, then :func:`swap_network_ops` on the s low bits brings
@@ -386,9 +381,7 @@ def _check_oracle(oracle: str, comparator: str = "chain", uncompute: str = "unit
 
 def _load(lay: OracleLayout, q: Quantized, n_values: int) -> list[Op]:
     """The QROM load: unary iteration, or select-swap when the layout has more than one block."""
-    if len(lay.blocks) > 1:
-        return qroam_load_ops(lay.idx, lay.anc, lay.blocks, lay.helper, q.codes.tolist(), n_values)
-    return unary_qrom_ops(lay.idx, lay.anc, lay.data, q.codes.tolist(), n_values)
+    return qroam_load_ops(lay.idx, lay.anc, lay.blocks or (lay.data,), lay.helper, q.codes.tolist(), n_values)
 
 
 def _unload(lay: OracleLayout, q: Quantized, n_values: int, uncompute: str, load: list[Op], clbits) -> list[Op]:

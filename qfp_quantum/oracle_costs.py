@@ -59,9 +59,6 @@ def qrom_load(n_values: int, stored_popcount: int, block: int = 1, b: int = 0) -
     """data ^= code[i] over L = n_values items: the unary iteration plus one CX per stored set bit.
     block k > 1: select-swap (QROAM): the iteration over the high bits (ceil(L/k) leaves, each loading k
     items; X gates when no high bits are left) and (k - 1) b controlled swaps of 1 AND and 9 CX each."""
-    if block == 1:
-        u = unary_iteration(index_bits(n_values), n_values)
-        return Cost(u.ands, 0, u.cx + stored_popcount)
     high = index_bits(n_values) - (block.bit_length() - 1)
     u = unary_iteration(high, -(-n_values // block))
     swaps = (block - 1) * b

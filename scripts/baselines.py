@@ -51,7 +51,7 @@ def main(argv=None) -> int:
         print(f"wrote {path}")
     import json
 
-    print(bl.markdown(result["summary"], json.loads((args.out / "baselines.json").read_text())))
+    print(bl.markdown(json.loads((args.out / "baselines.json").read_text())))
     return 0
 
 

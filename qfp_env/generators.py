@@ -2,6 +2,8 @@
 
 ``FixedRoute`` always flies one route (a fresh perturbation per episode); ``PaperRoutes`` draws
 one of the paper's nine routes. Wind is drawn by a ``WindSampler`` (or none).
+``generator(rng)`` draws one mesh; :func:`draw_meshes` draws one per rng for the vector
+environments, as stacked arrays grouped by topology, the same meshes value for value.
 """
 
 from __future__ import annotations
@@ -11,10 +13,10 @@ from functools import lru_cache
 
 import numpy as np
 
-from qfp_graph import PAPER_ROUTES, FlightMesh, JetStreamWind, UniformWind, build_mesh, load_route
+from qfp_graph import PAPER_ROUTES, FlightMesh, JetStreamWind, UniformWind, load_route
 from qfp_graph.errors import QfpGraphError
 from qfp_graph.limits import check_int, check_mesh_size
-from qfp_graph.mesh import insert_midpoints
+from qfp_graph.mesh import MeshBatch, build_meshes, insert_midpoints
 from qfp_graph.paper import route_spec
 from qfp_graph.routes import Route
 
@@ -78,8 +80,16 @@ class FixedRoute:
         return self.perturbations + 1
 
     def __call__(self, rng: np.random.Generator) -> FlightMesh:
-        return build_mesh(self._layers, perturbations=self.perturbations, midpoints=0,
-                          seed=int(rng.integers(2**31)), wind=self.wind(rng))
+        return self.draw_batch([rng])[0][1].mesh(0)
+
+    def draw_batch(self, rngs) -> list[tuple[list[int], MeshBatch]]:
+        """One mesh per rng (each rng draws its mesh seed, then its wind), as one MeshBatch."""
+        seeds, winds = [], []
+        for rng in rngs:
+            seeds.append(int(rng.integers(2**31)))
+            winds.append(self.wind(rng))
+        batch = build_meshes(self._layers, seeds, perturbations=self.perturbations, midpoints=0, winds=winds)
+        return [(list(range(len(seeds))), batch)]
 
 
 class PaperRoutes:
@@ -101,6 +111,28 @@ class PaperRoutes:
 
     def __call__(self, rng: np.random.Generator) -> FlightMesh:
         return self.routes[int(rng.integers(len(self.routes)))](rng)
+
+    def draw_batch(self, rngs) -> list[tuple[list[int], MeshBatch]]:
+        """Each rng draws its route, then that route's mesh; one MeshBatch per route drawn."""
+        rngs = list(rngs)
+        picks: dict[int, list[int]] = {}
+        for i, rng in enumerate(rngs):
+            picks.setdefault(int(rng.integers(len(self.routes))), []).append(i)
+        return [(rows, self.routes[r].draw_batch([rngs[i] for i in rows])[0][1]) for r, rows in picks.items()]
+
+
+def draw_meshes(generator, rngs) -> list[tuple[list[int], MeshBatch]]:
+    """One mesh per rng, as ``generator(rng)`` draws it: (positions in ``rngs``, MeshBatch) groups of
+    one topology. A generator without ``draw_batch`` is called once per rng."""
+    if hasattr(generator, "draw_batch"):
+        return generator.draw_batch(rngs)
+    groups = []
+    for i, rng in enumerate(rngs):
+        mesh = generator(rng)
+        if not isinstance(mesh, FlightMesh):
+            raise EnvConfigError(f"the generator must return a FlightMesh, got {type(mesh).__name__}")
+        groups.append(([i], MeshBatch(mesh, mesh.positions[None], mesh.weights[None], mesh.route, mesh.idents)))
+    return groups
 
 
 def make_generator(route=None, *, perturbations: int = 5, wind: str | WindSampler | None = None):

@@ -6,8 +6,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from qfp_graph import FlightMesh, dag_distances, dijkstra_expansions
-from qfp_graph.kernel import new_state
+from qfp_graph import FlightMesh, NegativeWeightError, UnreachableError
+from qfp_graph.kernel import dag_distances_rows, new_state
 
 #: Observed distance of an unreached node or of padding (a finite sentinel above every real value).
 UNREACHED = 2.0
@@ -52,11 +52,9 @@ class EpisodeState:
         position[:v] = mesh.positions
         layer = np.full(capacity, -1, dtype=np.int32)
         layer[:v] = mesh.layer_of
-        # Any path takes one edge per layer: the sum of the layers' heaviest edges bounds its fuel.
-        scale = float(np.maximum.reduceat(mesh.weights, mesh.edge_layer_ptr[:-1]).sum())
-        exact = dag_distances(mesh)
-        return cls(mesh, *new_state(v, mesh.source, capacity), node_mask, position, layer, scale,
-                   float(exact[mesh.target]), dijkstra_expansions(mesh, exact), max_steps or 4 * v)
+        scale, optimum, expansions = episode_stats(mesh, mesh.weights[None])
+        return cls(mesh, *new_state(v, mesh.source, capacity), node_mask, position, layer, float(scale[0]),
+                   float(optimum[0]), int(expansions[0]), max_steps or 4 * v)
 
     @property
     def regret(self) -> float | None:
@@ -71,3 +69,23 @@ class EpisodeState:
         d = self.dist * (1.0 / self.scale_kg if self.scale_kg > 0 else 1.0)
         np.minimum(d, UNREACHED, out=d)  # inf (unreached, padding) -> UNREACHED
         return d.astype(np.float32)
+
+
+def episode_stats(topology: FlightMesh, weights: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """For k weightings (k, E) kg of one topology: scale_kg (k,) (the sum of every layer's heaviest
+    edge, an upper bound of any path's fuel), optimum_kg (k,) and optimum_expansions (k,) (the nodes
+    Dijkstra settles: every node as close as the destination or closer; ties break by node id)."""
+    bad = np.argwhere(~(weights >= 0))
+    if bad.size:
+        i, e = (int(x) for x in bad[0])
+        raise NegativeWeightError(f"edge {e} ({topology.edge_src[e]}->{topology.edge_dst[e]}) of mesh {i} has weight "
+                                  f"{weights[i, e]}; weights must be >= 0 and not NaN")
+    dist = np.empty((weights.shape[0], topology.num_nodes))
+    dag_distances_rows(topology.indptr, topology.edge_dst, topology.layer_ptr, np.ascontiguousarray(weights),
+                       topology.complete, dist)
+    optimum = dist[:, topology.target]
+    if not np.all(np.isfinite(optimum)):
+        raise UnreachableError(f"target node {topology.target} cannot be reached from source node {topology.source}")
+    # Any path takes one edge per layer: the sum of the layers' heaviest edges bounds its fuel.
+    scale = np.maximum.reduceat(weights, topology.edge_layer_ptr[:-1], axis=1).sum(axis=1)
+    return scale, optimum, np.count_nonzero(dist <= optimum[:, None], axis=1)

@@ -15,7 +15,7 @@ import numpy as np
 
 from .atmosphere import isa_density_kg_m3
 from .errors import FuelModelError
-from .geo import great_circle_m, initial_bearing_deg
+from .geo import great_circle_edges_m, initial_bearing_deg
 from .units import FT_TO_M, G_M_S2, HOUR_S, KT_TO_MS, LB_TO_KG, LBF_TO_N, MPH_TO_MS
 from .wind import WindField, ground_speed_ms
 
@@ -141,20 +141,46 @@ def leg_fuel_kg(
 ) -> np.ndarray:
     """Fuel (kg) for legs from ``start`` to ``end``, both (n, 3) arrays of lat_deg, lon_deg, alt_ft."""
     a, b = np.atleast_2d(np.asarray(start, dtype=float)), np.atleast_2d(np.asarray(end, dtype=float))
-    _check("mass_kg", mass_kg)
-    _check("tas_ms", tas_ms)
     _check("leg start positions", a, positive=False)
     _check("leg end positions", b, positive=False)
-    ground_m = great_circle_m(a[:, 0], a[:, 1], b[:, 0], b[:, 1])
-    climb_m = (b[:, 2] - a[:, 2]) * FT_TO_M
+    n = a.shape[0]
+    nodes = np.concatenate([a, b]).T
+    return edges_fuel_kg(nodes, np.arange(n), np.arange(n, 2 * n), model, mass_kg=mass_kg, tas_ms=tas_ms,
+                         wind=wind)
+
+
+def edges_fuel_kg(
+    nodes: np.ndarray,
+    src: np.ndarray,
+    dst: np.ndarray,
+    model: FuelModel,
+    *,
+    mass_kg: float = DEFAULT_MASS_KG,
+    tas_ms: float = A320_TAS_MS,
+    wind: WindField | None = None,
+) -> np.ndarray:
+    """Fuel (kg) of the legs from node ``src`` to node ``dst``: ``nodes`` (3, ..., N) holds lat_deg,
+    lon_deg, alt_ft of N nodes (leading axes: independent meshes), src / dst (M,) node indices;
+    returns (..., M). Per-node terms are computed once per node."""
+    _check("mass_kg", mass_kg)
+    _check("tas_ms", tas_ms)
+    lat, lon, alt = (np.ascontiguousarray(x, dtype=float) for x in nodes)
+    _check("node positions", lat, positive=False)
+    _check("node positions", lon, positive=False)
+    _check("node positions", alt, positive=False)
+    ground_m = great_circle_edges_m(lat, lon, src, dst)
+    alt_a, alt_b = np.take(alt, src, axis=-1), np.take(alt, dst, axis=-1)
+    climb_m = (alt_b - alt_a) * FT_TO_M
     length_m = np.hypot(ground_m, climb_m)  # great circle combined with the altitude change
     gamma = np.arctan2(climb_m, ground_m)
-    mid_alt = 0.5 * (a[:, 2] + b[:, 2])
+    mid_alt = 0.5 * (alt_a + alt_b)
     if wind is None:
         gs = np.full(length_m.shape, float(tas_ms))
     else:
-        track = initial_bearing_deg(a[:, 0], a[:, 1], b[:, 0], b[:, 1])
-        u, v = wind.wind_uv_ms(0.5 * (a[:, 0] + b[:, 0]), 0.5 * (a[:, 1] + b[:, 1]), mid_alt)
+        lat_a, lat_b = np.take(lat, src, axis=-1), np.take(lat, dst, axis=-1)
+        lon_a, lon_b = np.take(lon, src, axis=-1), np.take(lon, dst, axis=-1)
+        track = initial_bearing_deg(lat_a, lon_a, lat_b, lon_b)
+        u, v = wind.wind_uv_ms(0.5 * (lat_a + lat_b), 0.5 * (lon_a + lon_b), mid_alt)
         gs = ground_speed_ms(tas_ms, track, u, v)
     flow = model.fuel_flow_kg_s(mass_kg=mass_kg, tas_ms=tas_ms, alt_ft=mid_alt, gamma_rad=gamma)
     return flow * length_m / gs
@@ -164,8 +190,7 @@ def edge_fuel_kg(mesh, model: FuelModel | str = "paper", *, mass_kg: float = DEF
                  tas_ms: float = A320_TAS_MS, wind: WindField | None = None) -> np.ndarray:
     """(E,) kg of fuel on every edge of ``mesh`` (a :class:`qfp_graph.mesh.FlightMesh`)."""
     m = fuel_model(model) if isinstance(model, str) else model
-    p = mesh.positions
-    return leg_fuel_kg(p[mesh.edge_src], p[mesh.edge_dst], m, mass_kg=mass_kg, tas_ms=tas_ms, wind=wind)
+    return edges_fuel_kg(mesh.positions.T, mesh.edge_src, mesh.edge_dst, m, mass_kg=mass_kg, tas_ms=tas_ms, wind=wind)
 
 
 def weigh(mesh, model: FuelModel | str = "paper", **kwargs):

@@ -12,9 +12,21 @@ M_PER_DEG_LAT = EARTH_RADIUS_M * np.pi / 180.0
 def great_circle_m(lat1_deg, lon1_deg, lat2_deg, lon2_deg) -> np.ndarray:
     """Haversine great-circle distance in metres (broadcasts over arrays)."""
     p1, p2 = np.radians(lat1_deg), np.radians(lat2_deg)
-    dp = p2 - p1
-    dl = np.radians(np.asarray(lon2_deg) - np.asarray(lon1_deg))
-    a = np.sin(dp / 2) ** 2 + np.cos(p1) * np.cos(p2) * np.sin(dl / 2) ** 2
+    return _haversine_m(p1, p2, np.cos(p1), np.cos(p2), np.asarray(lon2_deg) - np.asarray(lon1_deg))
+
+
+def great_circle_edges_m(lat_deg: np.ndarray, lon_deg: np.ndarray, src: np.ndarray, dst: np.ndarray) -> np.ndarray:
+    """:func:`great_circle_m` from node ``src`` to node ``dst`` of (..., N) node arrays, along the
+    last axis: the same values, with the cosines computed once per node instead of per edge."""
+    p = np.radians(lat_deg)
+    cos_p = np.cos(p)
+    return _haversine_m(np.take(p, src, axis=-1), np.take(p, dst, axis=-1), np.take(cos_p, src, axis=-1),
+                        np.take(cos_p, dst, axis=-1), np.take(lon_deg, dst, axis=-1) - np.take(lon_deg, src, axis=-1))
+
+
+def _haversine_m(p1, p2, cos_p1, cos_p2, dlon_deg) -> np.ndarray:
+    dl = np.radians(dlon_deg)
+    a = np.sin((p2 - p1) / 2) ** 2 + cos_p1 * cos_p2 * np.sin(dl / 2) ** 2
     return 2 * EARTH_RADIUS_M * np.arcsin(np.sqrt(np.clip(a, 0.0, 1.0)))
 
 

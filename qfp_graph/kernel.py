@@ -139,3 +139,23 @@ def path_from_pred(pred: np.ndarray, source: int, target: int) -> np.ndarray:
             raise ValueError(f"node {path[-1]} has no predecessor on a path from {source}")
         path.append(p)
     return np.array(path[::-1], dtype=np.int64)
+
+
+@njit(cache=True, nogil=True)
+def dag_distances_rows(indptr, dst, layer_ptr, w, complete, dist):
+    """Exact distances of k weightings of one topology: ``w`` (k, E) kg, ``dist`` (k, V) written
+    (inf where unreachable), each row as :func:`dag_pass_complete` (complete meshes) or
+    :func:`dag_pass` would give it alone."""
+    k, v = dist.shape
+    pred = np.empty(v, dtype=np.int64)
+    frontier = np.zeros(v, dtype=np.int8)
+    settled = np.zeros(v, dtype=np.int8)
+    improved = np.empty(v, dtype=np.int64)
+    for i in range(k):
+        dist[i, :] = np.inf
+        dist[i, 0] = 0.0
+        pred[:] = -1
+        if complete:
+            dag_pass_complete(indptr, w[i], dist[i], pred, layer_ptr)
+        else:
+            dag_pass(indptr, dst, w[i], dist[i], pred, frontier, settled, improved)

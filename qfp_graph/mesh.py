@@ -15,17 +15,21 @@ import numpy as np
 from scipy.sparse import csr_array
 
 from .errors import MeshError
-from .fuel import PaperCruiseModel, fuel_model, leg_fuel_kg
+from .fuel import PaperCruiseModel, edges_fuel_kg, fuel_model
 from .geo import M_PER_DEG_LAT, great_circle_m, intermediate_points
 from .limits import MAX_LAYERS, check_int, check_mesh_size
 from .routes import Route, Waypoint
 from .units import A320_CEILING_FT
+from .wind import StackedWind
 
 #: Default perturbation steps (the "granularity" of the paper's perturbation).
 DEFAULT_LAT_STEP_DEG = 0.2
 DEFAULT_LON_STEP_DEG = 0.2
 DEFAULT_ALT_STEP_FT = 2_000.0
 
+
+#: Meshes per pass of :func:`build_meshes`'s fuel computation.
+FUEL_CHUNK_MESHES = 32
 
 #: FlightMesh's cached arrays that depend on the topology alone (shared by ``_same_topology``)
 TOPOLOGY_CACHE = ("layer_of", "indptr", "edge_layer_ptr")
@@ -258,33 +262,88 @@ def build_mesh(
     ``step * u`` with u uniform in [-1, 1] per axis, drawn from ``seed``; altitudes are clipped to
     [0, A320_CEILING_FT] ft. Sizes are checked (:mod:`qfp_graph.limits`) before anything is built.
     fuel: a fuel model (default :class:`qfp_graph.fuel.PaperCruiseModel`); wind: a wind field or None.
+    The mesh is :func:`build_meshes` with one seed.
     """
+    return build_meshes(route, [seed], perturbations=perturbations, midpoints=midpoints, lat_step_deg=lat_step_deg,
+                        lon_step_deg=lon_step_deg, alt_step_ft=alt_step_ft, fuel=fuel, winds=[wind]).mesh(0)
+
+
+@dataclass(frozen=True, eq=False)
+class MeshBatch:
+    """k meshes of one route and topology, as stacked arrays (no per-mesh objects).
+
+    topology: the shared FlightMesh (its positions and weights are zeros); positions (k, V, 3)
+    lat_deg, lon_deg, alt_ft; weights (k, E) kg. ``mesh(i)`` is mesh i as a FlightMesh.
+    """
+
+    topology: FlightMesh
+    positions: np.ndarray
+    weights: np.ndarray
+    route: Route
+    idents: tuple[str, ...]
+
+    def __len__(self) -> int:
+        return int(self.weights.shape[0])
+
+    def mesh(self, i: int) -> FlightMesh:
+        return self.topology._same_topology(self.positions[i], self.weights[i], self.route, self.idents)
+
+
+def build_meshes(
+    route: Route,
+    seeds,
+    *,
+    perturbations: int = 5,
+    midpoints: int = 0,
+    lat_step_deg: float = DEFAULT_LAT_STEP_DEG,
+    lon_step_deg: float = DEFAULT_LON_STEP_DEG,
+    alt_step_ft: float = DEFAULT_ALT_STEP_FT,
+    fuel=None,
+    winds=None,
+) -> MeshBatch:
+    """:func:`build_mesh` for many seeds at once (one wind field or None per seed): mesh i equals
+    ``build_mesh(route, seed=seeds[i], wind=winds[i], ...)`` value for value, with the fuel of all
+    k meshes computed in one pass over k x E edges."""
     perturbations = check_int("perturbations", perturbations, 0, error=MeshError)
     midpoints = check_int("midpoints", midpoints, 0, error=MeshError)
     check_mesh_size(len(route.waypoints) + midpoints, perturbations + 1)
     for name, v in (("lat_step_deg", lat_step_deg), ("lon_step_deg", lon_step_deg), ("alt_step_ft", alt_step_ft)):
         if not np.isfinite(v) or v < 0:
             raise MeshError(f"{name} must be a finite number >= 0, got {v!r}")
+    seeds = list(seeds)
+    winds = [None] * len(seeds) if winds is None else list(winds)
+    if not seeds or len(winds) != len(seeds):
+        raise MeshError(f"build_meshes needs at least one seed and one wind (or None) per seed, "
+                        f"got {len(seeds)} seeds and {len(winds)} winds")
     c = perturbations + 1
     base, idents = _route_layers(route, midpoints, c)
     n_layers = base.shape[0]
     if n_layers < 3:
         raise MeshError(f"a mesh needs at least 3 layers (an intermediate one), got {n_layers}")
-    rng = np.random.default_rng(seed)
-    inner = base[1:-1]  # (L-2, 3)
+    k, inner = len(seeds), base[1:-1]  # (L-2, 3)
     steps = np.array([lat_step_deg, lon_step_deg, alt_step_ft])
-    offsets = rng.uniform(-1.0, 1.0, size=(inner.shape[0], c - 1, 3)) * steps
-    copies = inner[:, None, :] + np.concatenate([np.zeros((inner.shape[0], 1, 3)), offsets], axis=1)
+    offsets = np.stack([np.random.default_rng(s).uniform(-1.0, 1.0, size=(inner.shape[0], c - 1, 3)) for s in seeds])
+    copies = inner[None, :, None, :] + np.concatenate([np.zeros((k, inner.shape[0], 1, 3)), offsets * steps], axis=2)
     copies[..., 0] = np.clip(copies[..., 0], -90.0, 90.0)
     copies[..., 1] = (copies[..., 1] + 180.0) % 360.0 - 180.0
     copies[..., 2] = np.clip(copies[..., 2], 0.0, A320_CEILING_FT)
-    positions = np.concatenate([base[:1], copies.reshape(-1, 3), base[-1:]])
+    positions = np.concatenate([np.broadcast_to(base[:1], (k, 1, 3)), copies.reshape(k, -1, 3),
+                                np.broadcast_to(base[-1:], (k, 1, 3))], axis=1)
     topology = _complete_topology(n_layers, c)
     src, dst = topology.edge_src, topology.edge_dst
-    # Weights from the arrays directly, so the mesh is validated once (not once unweighted, once weighted).
     model = fuel_model(fuel) if isinstance(fuel, str) else fuel or PaperCruiseModel()
-    weights = leg_fuel_kg(positions[src], positions[dst], model, wind=wind)
-    return topology._same_topology(positions, weights, route, idents)
+    weights = np.empty((k, src.size))
+    calm = [i for i, w in enumerate(winds) if w is None]
+    windy = [i for i, w in enumerate(winds) if w is not None]
+    columns = np.moveaxis(positions, 2, 0)  # (3, k, V)
+    for rows in (calm, windy):
+        # In chunks whose temporaries stay in cache (measured: 32 meshes of 732 edges run 1.6x faster
+        # per mesh than 1 024 at once).
+        for c0 in range(0, len(rows), FUEL_CHUNK_MESHES):
+            part = rows[c0:c0 + FUEL_CHUNK_MESHES]
+            wind = StackedWind(tuple(winds[i] for i in part)) if winds[part[0]] is not None else None
+            weights[part] = edges_fuel_kg(columns[:, part], src, dst, model, wind=wind)
+    return MeshBatch(topology, positions, weights, route, idents)
 
 
 @lru_cache(maxsize=64)

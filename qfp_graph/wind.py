@@ -68,6 +68,23 @@ class JetStreamWind:
         return self.peak_kt * KT_TO_MS * shape, np.zeros_like(shape)
 
 
+@dataclass(frozen=True)
+class StackedWind:
+    """One wind field per mesh of a batch: row i of the (k, ...) point arrays is evaluated by
+    ``winds[i]`` (what that mesh alone would get)."""
+
+    winds: tuple
+
+    def wind_uv_ms(self, lat_deg, lon_deg, alt_ft):
+        lat, lon, alt = (np.asarray(x, dtype=float) for x in (lat_deg, lon_deg, alt_ft))
+        if lat.ndim < 1 or lat.shape[0] != len(self.winds):
+            raise FuelModelError(f"StackedWind of {len(self.winds)} fields got points of shape {lat.shape}")
+        u, v = np.empty_like(lat), np.empty_like(lat)
+        for i, wind in enumerate(self.winds):
+            u[i], v[i] = wind.wind_uv_ms(lat[i], lon[i], alt[i])
+        return u, v
+
+
 def ground_speed_ms(tas_ms, track_deg, u_east_ms, v_north_ms) -> np.ndarray:
     """Wind triangle: ground speed (m/s) along ``track_deg`` holding that track against the wind.
 

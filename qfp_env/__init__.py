@@ -12,6 +12,7 @@ from .dijkstra_env import DijkstraExpansionEnv, MaskedDiscrete
 from .dijkstra_vector_env import DijkstraExpansionVectorEnv
 from .errors import EnvConfigError, InvalidActionError
 from .flightpath_env import FlightPathEnv
+from .flightpath_vector_env import FlightPathVectorEnv
 from .generators import FixedRoute, PaperRoutes, WindSampler, make_generator
 from .policies import (
     ClassicalPolicy,
@@ -36,7 +37,8 @@ for _id, (_entry, _vector_entry) in _ENTRY_POINTS.items():
         gym.register(id=_id, entry_point=_entry, vector_entry_point=_vector_entry)
 
 __all__ = [
-    "DijkstraExpansionEnv", "DijkstraExpansionVectorEnv", "MaskedDiscrete", "EnvConfigError", "InvalidActionError", "FlightPathEnv", "FixedRoute",
+    "DijkstraExpansionEnv", "DijkstraExpansionVectorEnv", "MaskedDiscrete", "EnvConfigError", "InvalidActionError",
+    "FlightPathEnv", "FlightPathVectorEnv", "FixedRoute",
     "PaperRoutes", "WindSampler", "make_generator", "ClassicalPolicy", "GreedyPolicy", "MinFinderPolicy",
     "OptimalPolicy", "QuantumPolicy", "run_episode", "ENV_IDS", "ExpansionRegretReward", "RewardFn", "EpisodeState",
 ]

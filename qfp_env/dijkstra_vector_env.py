@@ -38,7 +38,7 @@ from .generators import make_generator
 from .limits import check_capacity
 from .reward import ExpansionRegretReward
 from .vector_base import MeshVectorEnv, fresh_views
-from .vector_kernel import dijkstra_step, load_rows, restart
+from .vector_kernel import dijkstra_step, start_episodes
 
 
 class MaskedMultiDiscrete(spaces.MultiDiscrete):
@@ -108,7 +108,8 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
             setattr(self, name, np.zeros(b, dtype=np.int64))
         self.inv_scale, self.optimum_kg, self.path_kg = np.ones(b), np.zeros(b), np.zeros(b)
         self.path_buf = np.zeros((b, c), dtype=np.int64)
-        self._flags = np.zeros((3, b), dtype=np.bool_)  # invalid, terminated, truncated
+        self._flags = np.zeros((5, b), dtype=np.bool_)  # invalid, terminated, truncated, valid, ended
+        self._regret, self._penalty = np.zeros(b), np.zeros(b)
         self.action_space.current_mask = self.frontier
 
     # ------------------------------------------------------------------ episodes
@@ -126,33 +127,31 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
         self.top_indptr = np.concatenate([self.top_indptr, indptr])
         self.top_dst = np.concatenate([np.pad(self.top_dst, ((0, 0), (0, width - self.top_dst.shape[1]))), dst])
 
-    def _start(self, envs, tid, top, episodes) -> None:
-        scale = np.array([ep.scale_kg for ep in episodes])
-        load_rows(envs, np.stack([ep.positions for ep in episodes]), np.stack([ep.weights for ep in episodes]),
-                  top.layer_of, self.position, self.layer, self.node_mask, self.w)
-        self.top_id[envs] = tid
-        self.inv_scale[envs] = np.where(scale > 0, 1.0 / np.where(scale > 0, scale, 1.0), 1.0)
-        self.optimum_kg[envs] = [ep.optimum_kg for ep in episodes]
-        self.optimum_expansions[envs] = [ep.optimum_expansions for ep in episodes]
-        self.num_nodes[envs], self.target[envs] = top.num_nodes, top.num_nodes - 1
-        self.max_steps[envs] = self.max_steps_arg or 4 * top.num_nodes
-        restart(envs, self.dist, self.pred, self.frontier, self.settled, self.obs_distance, self.steps, self.reopened)
+    def _start(self, group, tid) -> None:
+        top = group.topology
+        start_episodes(group.envs, tid, group.positions, group.weights, top.layer_of, group.scale_kg, group.optimum_kg,
+                       group.optimum_expansions, self.max_steps_arg or 4 * top.num_nodes, self.position, self.layer,
+                       self.node_mask, self.w, self.top_id, self.inv_scale, self.optimum_kg, self.optimum_expansions,
+                       self.num_nodes, self.target, self.max_steps, self.dist, self.pred, self.frontier, self.settled,
+                       self.obs_distance, self.steps, self.reopened)
 
     # ------------------------------------------------------------------ step
     def _advance(self, a, active):
-        invalid, terminated, truncated = self._flags
+        rf, b = self.reward_fn, self.num_envs
+        reward, regret, penalty = np.empty(b), self._regret, self._penalty
         dijkstra_step(a, active, self.top_id, self.top_indptr, self.top_dst, self.w, self.dist, self.pred,
                       self.frontier, self.settled, self.obs_distance, self.inv_scale, self.target, self.steps,
-                      self.reopened, self.max_steps, invalid, terminated, truncated, self.path_buf, self.path_len,
-                      self.path_kg)
-        valid = active & ~invalid
-        rf = self.reward_fn
-        reward = np.where(valid, rf.step_reward, 0.0)
-        extra = {"step_reward": (np.full(self.num_envs, rf.step_reward), valid)}
-        ended = terminated & valid
+                      self.reopened, self.max_steps, self.optimum_kg, rf.step_reward, rf.regret_coef, self._flags,
+                      reward, regret, penalty, self.path_buf, self.path_len, self.path_kg)
+        invalid, terminated, truncated, valid, ended = self._flags.copy()
+        extra = {"step_reward": (np.full(b, rf.step_reward), valid)}
         if ended.any():
-            extra.update(self._endings(ended, reward))
-        return reward, terminated.copy(), truncated.copy(), invalid.copy(), extra
+            paths = np.full(b, None, dtype=object)
+            for i in np.flatnonzero(ended).tolist():
+                paths[i] = self.path_buf[i, :self.path_len[i]].copy()
+            extra.update(regret_reward=(np.where(ended, penalty, 0.0), ended), path=(paths, ended),
+                         path_kg=(np.where(ended, self.path_kg, 0.0), ended), regret=(np.where(ended, regret, 0.0), ended))
+        return reward, terminated, truncated, invalid, extra
 
     def _valid(self, a):
         inside = (a >= 0) & (a < self.capacity)
@@ -162,21 +161,6 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
         allowed = np.flatnonzero(self.frontier[b])
         return (f"action {a} is not a frontier node; allowed now: {allowed.tolist()[:20]}"
                 f"{' ...' if allowed.size > 20 else ''} (of {allowed.size})")
-
-    def _endings(self, ended: np.ndarray, reward: np.ndarray) -> dict:
-        """Paths, fuel, regret and the regret reward of the episodes that reached the destination."""
-        opt = self.optimum_kg
-        regret = np.zeros(self.num_envs)
-        pos = ended & (opt > 0)
-        regret[pos] = (self.path_kg[pos] - opt[pos]) / opt[pos]
-        penalty = np.zeros(self.num_envs)
-        penalty[ended] = -self.reward_fn.regret_coef * np.maximum(regret[ended], 0.0)
-        reward[ended] += penalty[ended]
-        paths = np.full(self.num_envs, None, dtype=object)
-        for b in np.flatnonzero(ended):
-            paths[b] = self.path_buf[b, :self.path_len[b]].copy()
-        return {"regret_reward": (penalty, ended.copy()), "path": (paths, ended.copy()),
-                "path_kg": (self.path_kg.copy(), ended.copy()), "regret": (regret, ended.copy())}
 
     # ------------------------------------------------------------------ views
     def _observe(self) -> tuple[dict, dict]:

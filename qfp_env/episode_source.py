@@ -5,7 +5,8 @@
 ``BackgroundEpisodeSource`` keeps one episode ready per sub-environment, drawn ahead by a worker
 process that owns the rngs: drawing one episode early changes no value, only when it is drawn,
 and the second core computes the next episodes' fuel while the first steps. Requests go in
-chunks (``chunk`` sub-environments at once: one numpy pass over their edges).
+chunks (``chunk`` sub-environments at once: one numpy pass over their edges); the episodes come
+back through shared memory, one slot per sub-environment, and only their names through a pipe.
 """
 
 from __future__ import annotations
@@ -25,95 +26,128 @@ from .state import episode_stats
 
 
 @dataclass(frozen=True, eq=False)
-class Episode:
-    """One drawn episode: its mesh's topology, positions (V, 3) lat_deg, lon_deg, alt_ft, weights
-    (E,) kg, and scale_kg, optimum_kg, optimum_expansions (as ``EpisodeState``)."""
+class EpisodeGroup:
+    """Drawn episodes of one mesh shape, for sub-environments ``envs`` (k,): the topology,
+    positions (k, V, 3) float32 lat_deg, lon_deg, alt_ft, weights (k, E) kg, and scale_kg, optimum_kg,
+    optimum_expansions (k,) (as ``EpisodeState``)."""
 
+    envs: np.ndarray
     topology: FlightMesh
     positions: np.ndarray
     weights: np.ndarray
-    scale_kg: float
-    optimum_kg: float
-    optimum_expansions: int
+    scale_kg: np.ndarray
+    optimum_kg: np.ndarray
+    optimum_expansions: np.ndarray
+
+    def subset(self, j) -> EpisodeGroup:
+        return EpisodeGroup(self.envs[j], self.topology, self.positions[j], self.weights[j], self.scale_kg[j],
+                            self.optimum_kg[j], self.optimum_expansions[j])
 
 
-def _draw_groups(generator, rngs) -> list[tuple[list[int], FlightMesh, np.ndarray, np.ndarray, np.ndarray,
-                                                np.ndarray, np.ndarray]]:
-    """(positions in ``rngs``, topology, positions (k, V, 3), weights (k, E), scale, optimum, expansions)."""
+def draw_groups(generator, envs, rngs) -> list[EpisodeGroup]:
+    """The next episode of each sub-environment in ``envs`` from its rng (``rngs``, in order)."""
+    envs = np.asarray(envs, dtype=np.int64)
     out = []
     for idx, batch in draw_meshes(generator, rngs):
-        out.append((idx, batch.topology, batch.positions, batch.weights,
-                    *episode_stats(batch.topology, batch.weights)))
-    return out
-
-
-def _episodes(groups, n: int) -> list[Episode]:
-    out: list[Episode | None] = [None] * n
-    for idx, top, pos, w, scale, optimum, expansions in groups:
-        for j, i in enumerate(idx):
-            out[i] = Episode(top, pos[j], w[j], float(scale[j]), float(optimum[j]), int(expansions[j]))
+        out.append(EpisodeGroup(envs[idx], batch.topology, batch.positions.astype(np.float32), batch.weights,
+                                *episode_stats(batch.topology, batch.weights)))
     return out
 
 
 class EpisodeSource:
-    """``take(rows)``: the next episode of each sub-environment in ``rows``, drawn now."""
+    """``take(rows)``: the next episode of each sub-environment in ``rows``, drawn now (positions
+    as float32, as the vector envs observe them and as the background source stores them)."""
 
     def __init__(self, generator, num_envs: int):
         self.generator = generator
-        self.rngs: list[np.random.Generator] = []
+        self.rngs: list[np.random.Generator | None] = [None] * num_envs
 
     def seed(self, rngs: dict[int, np.random.Generator]) -> None:
-        """Replace the rngs of some sub-environments (a new list on the first call)."""
-        if not self.rngs:
-            self.rngs = [rngs[i] for i in range(len(rngs))]
+        """Replace the rngs of some sub-environments."""
         for i, rng in rngs.items():
             self.rngs[i] = rng
 
-    def take(self, rows) -> list[Episode]:
-        rows = [int(r) for r in rows]
-        return _episodes(_draw_groups(self.generator, [self.rngs[r] for r in rows]), len(rows))
+    def take(self, rows) -> list[EpisodeGroup]:
+        return draw_groups(self.generator, rows, [self.rngs[r] for r in rows])
 
     def close(self) -> None:
         pass
 
 
-def _serve(conn, generator) -> None:
-    """The worker process: owns the rngs and answers every "draw" with the drawn groups; a
-    topology is sent once, then named by its number."""
+class _Slots:
+    """Each sub-environment's next episode in shared memory: positions (B, V, 3) float32 (the
+    vector envs observe them as float32), weights (B, E) kg, stats (B, 3) scale_kg, optimum_kg,
+    optimum_expansions. The worker writes row r only after the environment took r's last one."""
+
+    def __init__(self, num_envs: int, max_nodes: int, max_edges: int, name: str | None = None):
+        from multiprocessing import shared_memory
+
+        self.shape = (num_envs, max_nodes, max_edges)
+        sizes = (num_envs * max_nodes * 3 * 4, num_envs * max_edges * 8, num_envs * 3 * 8)
+        self.shm = shared_memory.SharedMemory(name=name, create=name is None, size=sum(sizes))
+        buf = self.shm.buf
+        self.positions = np.ndarray((num_envs, max_nodes, 3), np.float32, buf, 0)
+        self.weights = np.ndarray((num_envs, max_edges), np.float64, buf, sizes[0])
+        self.stats = np.ndarray((num_envs, 3), np.float64, buf, sizes[0] + sizes[1])
+
+    def close(self, unlink: bool = False) -> None:
+        del self.positions, self.weights, self.stats
+        self.shm.close()
+        if unlink:
+            self.shm.unlink()
+
+
+def _serve(conn, generator, shape, shm_name) -> None:
+    """The worker process: owns the rngs; answers every "draw" by writing the episodes into the
+    shared slots and naming their mesh shapes (a topology is sent once, then by its number)."""
+    slots = _Slots(*shape, name=shm_name)
     rngs: dict[int, np.random.Generator] = {}
     keys: dict[tuple[bytes, bytes, bytes], int] = {}
-    while True:
-        msg = conn.recv()
-        if msg[0] == "close":
-            return
-        if msg[0] == "seed":
-            rngs.update(msg[1])
-            continue
-        rows = msg[1]
-        try:
-            groups = []
-            for idx, top, *arrays in _draw_groups(generator, [rngs[r] for r in rows]):
-                content = (top.layer_ptr.tobytes(), top.edge_src.tobytes(), top.edge_dst.tobytes())
-                new = content not in keys
-                key = keys.setdefault(content, len(keys))
-                groups.append((idx, key, top if new else None, *arrays))
-            conn.send(("ok", rows, groups))
-        except Exception as exc:  # reported to the environment's process, which raises it
-            conn.send(("error", rows, f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
+    try:
+        while True:
+            msg = conn.recv()
+            if msg[0] == "close":
+                return
+            if msg[0] == "seed":
+                rngs.update(msg[1])
+                continue
+            rows = msg[1]
+            try:
+                groups = []
+                for g in draw_groups(generator, rows, [rngs[r] for r in rows]):
+                    top = g.topology
+                    v, e = top.num_nodes, top.num_edges
+                    slots.positions[g.envs, :v] = g.positions
+                    slots.weights[g.envs, :e] = g.weights
+                    slots.stats[g.envs] = np.stack([g.scale_kg, g.optimum_kg, g.optimum_expansions], axis=1)
+                    content = (top.layer_ptr.tobytes(), top.edge_src.tobytes(), top.edge_dst.tobytes())
+                    new = content not in keys
+                    key = keys.setdefault(content, len(keys))
+                    groups.append((key, top if new else None, g.envs))
+                conn.send(("ok", rows, groups))
+            except Exception as exc:  # reported to the environment's process, which raises it
+                conn.send(("error", rows, f"{type(exc).__name__}: {exc}\n{traceback.format_exc()}"))
+    except (EOFError, OSError):  # the environment's process went away
+        return
+    finally:
+        slots.close()
 
 
 class BackgroundEpisodeSource:
     """:class:`EpisodeSource` with one episode per sub-environment drawn ahead by a worker process
-    (``multiprocessing`` context ``mp_context``, default the platform's, as AsyncVectorEnv)."""
+    (``multiprocessing`` context ``mp_context``, default the platform's, as AsyncVectorEnv) into
+    shared memory. The generator needs ``max_nodes`` and ``max_edges``."""
 
     def __init__(self, generator, num_envs: int, *, chunk: int = 32, mp_context: str | None = None):
         self.chunk = int(chunk)
+        self._slots = _Slots(num_envs, int(generator.max_nodes), int(generator.max_edges))
         ctx = mp.get_context(mp_context)
         self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_serve, args=(child, generator), daemon=True, name="qfp-episodes")
+        self._proc = ctx.Process(target=_serve, args=(child, generator, self._slots.shape, self._slots.shm.name),
+                                 daemon=True, name="qfp-episodes")
         self._proc.start()
         child.close()
-        self._ready: list[Episode | None] = [None] * num_envs
+        self._ready = np.full(num_envs, -1, dtype=np.int64)  # mesh-shape key of the episode in slot r
         self._asked = np.zeros(num_envs, dtype=np.bool_)  # drawn or being drawn, not yet taken
         self._pending: list[int] = []
         self._inflight: deque[list[int]] = deque()
@@ -122,72 +156,92 @@ class BackgroundEpisodeSource:
     def seed(self, rngs: dict[int, np.random.Generator]) -> None:
         self._drain()
         for r in rngs:
-            self._ready[r] = None
+            self._ready[r] = -1
             self._asked[r] = False
-        drop = set(rngs)
-        self._pending = [r for r in self._pending if r not in drop]
-        self._conn.send(("seed", dict(rngs)))
+        self._unpend(list(rngs))
+        self._send(("seed", dict(rngs)))
 
-    def take(self, rows) -> list[Episode]:
-        rows = [int(r) for r in rows]
-        missing = [r for r in rows if not self._asked[r]]
+    def take(self, rows) -> list[EpisodeGroup]:
+        rows = np.asarray(rows, dtype=np.int64)
+        missing = rows[~self._asked[rows]].tolist()
         if missing:  # never asked for (the first episodes): ask now, ahead of the pending ones
-            drop = set(missing)
-            self._pending = [r for r in self._pending if r not in drop]
+            self._unpend(missing)
             self._ask(missing)
-        if any(self._ready[r] is None for r in rows):
-            queued = [r for r in rows if self._ready[r] is None and r in set(self._pending)]
+        if (self._ready[rows] < 0).any():
+            pending = set(self._pending)
+            queued = [r for r in rows.tolist() if self._ready[r] < 0 and r in pending]
             if queued:
-                drop = set(queued)
-                self._pending = [r for r in self._pending if r not in drop]
+                self._unpend(queued)
                 self._ask(queued)
-            while any(self._ready[r] is None for r in rows):
+            while (self._ready[rows] < 0).any():
                 self._receive()
-        episodes = [self._ready[r] for r in rows]
-        for r in rows:
-            self._ready[r] = None
-            self._asked[r] = False
-        self._pending.extend(rows)
+        keys = self._ready[rows]
+        out = []
+        one = keys.min() == keys.max()
+        for key in [int(keys[0])] if one else np.unique(keys).tolist():
+            envs = rows if one else rows[keys == key]
+            top = self._topologies[key]
+            v, e = top.num_nodes, top.num_edges
+            stats = self._slots.stats[envs]
+            out.append(EpisodeGroup(envs, top, self._slots.positions[envs, :v], self._slots.weights[envs, :e],
+                                    stats[:, 0], stats[:, 1], stats[:, 2].astype(np.int64)))
+        self._ready[rows] = -1
+        self._asked[rows] = False
+        self._pending.extend(rows.tolist())
         while len(self._pending) >= self.chunk:
             self._ask(self._pending[:self.chunk])
             self._pending = self._pending[self.chunk:]
-        while self._inflight and self._conn.poll():
-            self._receive()
-        return episodes
+        # Replies are read when a row needs them (they are a few hundred bytes; the pipe holds many).
+        return out
+
+    def _unpend(self, rows: list[int]) -> None:
+        drop = set(rows)
+        self._pending = [r for r in self._pending if r not in drop]
 
     def _ask(self, rows: list[int]) -> None:
         for start in range(0, len(rows), self.chunk):
             part = rows[start:start + self.chunk]
             self._asked[part] = True
             self._inflight.append(part)
-            self._conn.send(("draw", part))
+            self._send(("draw", part))
+
+    def _send(self, msg) -> None:
+        try:
+            self._conn.send(msg)
+        except (BrokenPipeError, OSError):
+            raise self._died() from None
+
+    def _died(self) -> EnvConfigError:
+        self._proc.join(timeout=1)
+        return EnvConfigError(f"the episode worker process died (exit code {self._proc.exitcode}); "
+                              "make a new environment")
 
     def _receive(self) -> None:
-        if not self._proc.is_alive() and not self._conn.poll():
-            raise EnvConfigError(f"the episode worker process died (exit code {self._proc.exitcode})")
-        status, rows, payload = self._conn.recv()
+        try:
+            status, rows, payload = self._conn.recv()
+        except (EOFError, OSError):
+            raise self._died() from None
         self._inflight.popleft()
         if status == "error":
             raise EnvConfigError(f"drawing episodes for sub-environments {rows[:8]} failed in the worker: {payload}")
-        groups = []
-        for idx, key, top, *arrays in payload:
+        for key, top, envs in payload:
             if top is not None:
                 self._topologies[key] = top
-            groups.append((idx, self._topologies[key], *arrays))
-        for r, ep in zip(rows, _episodes(groups, len(rows))):
-            self._ready[r] = ep
+            self._ready[envs] = key
 
     def _drain(self) -> None:
         while self._inflight:
             self._receive()
 
     def close(self) -> None:
-        if self._proc is not None and self._proc.is_alive():
-            try:
-                self._conn.send(("close",))
-            except (BrokenPipeError, OSError):
-                pass
-            self._proc.join(timeout=5)
+        if self._proc is not None:
             if self._proc.is_alive():
-                self._proc.kill()
-        self._proc = None
+                try:
+                    self._conn.send(("close",))
+                except (BrokenPipeError, OSError):
+                    pass
+                self._proc.join(timeout=5)
+                if self._proc.is_alive():
+                    self._proc.kill()
+            self._proc = None
+            self._slots.close(unlink=True)

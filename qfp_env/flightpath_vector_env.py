@@ -66,10 +66,10 @@ class FlightPathVectorEnv(MeshVectorEnv):
         if top.num_edges > self.w.shape[1]:
             self.w = np.pad(self.w, ((0, 0), (0, top.num_edges - self.w.shape[1])))
 
-    def _start(self, envs, tid, top, episodes) -> None:
-        v, e = top.num_nodes, top.num_edges
-        self.positions[envs, :v] = np.stack([ep.positions for ep in episodes])
-        self.w[envs, :e] = np.stack([ep.weights for ep in episodes])
+    def _start(self, group, tid) -> None:
+        envs, v, e = group.envs, group.topology.num_nodes, group.topology.num_edges
+        self.positions[envs, :v] = group.positions
+        self.w[envs, :e] = group.weights
         self.top_id[envs] = tid
         self.node[envs], self.layer_index[envs], self.fuel_kg[envs] = 0, 0, 0.0
 

@@ -79,6 +79,11 @@ class FixedRoute:
     def max_width(self) -> int:
         return self.perturbations + 1
 
+    @property
+    def max_edges(self) -> int:
+        w, inner = self.perturbations + 1, len(self._layers.waypoints) - 2
+        return 2 * w + (inner - 1) * w * w
+
     def __call__(self, rng: np.random.Generator) -> FlightMesh:
         return self.draw_batch([rng])[0][1].mesh(0)
 
@@ -108,6 +113,10 @@ class PaperRoutes:
     @property
     def max_width(self) -> int:
         return max(r.max_width for r in self.routes)
+
+    @property
+    def max_edges(self) -> int:
+        return max(r.max_edges for r in self.routes)
 
     def __call__(self, rng: np.random.Generator) -> FlightMesh:
         return self.routes[int(rng.integers(len(self.routes)))](rng)

@@ -18,7 +18,8 @@ from .dijkstra_env import INVALID_POLICIES
 from .episode_source import BackgroundEpisodeSource, EpisodeSource
 from .errors import EnvConfigError, InvalidActionError
 
-AUTORESET_MODES = {m.value: m for m in AutoresetMode}
+#: Autoreset modes by Gymnasium's value ("NextStep") and by name ("next_step").
+AUTORESET_MODES = {**{m.value: m for m in AutoresetMode}, **{m.name.lower(): m for m in AutoresetMode}}
 #: From this many sub-environments on, episodes are drawn ahead by a worker process by default.
 BACKGROUND_MIN_ENVS = 256
 #: Distinct mesh shapes one vector env holds (the nine paper routes are nine).
@@ -48,7 +49,7 @@ class MeshVectorEnv(VectorEnv):
         self.num_envs = check_int("num_envs", num_envs, 1, 1_000_000, error=EnvConfigError)
         self.generator = generator
         mode = autoreset_mode.value if isinstance(autoreset_mode, AutoresetMode) else autoreset_mode
-        if mode not in AUTORESET_MODES:
+        if not isinstance(mode, str) or mode not in AUTORESET_MODES:
             raise EnvConfigError(f"autoreset_mode must be one of {sorted(AUTORESET_MODES)}, got {autoreset_mode!r}")
         if invalid_action not in INVALID_POLICIES:
             raise EnvConfigError(f"invalid_action must be one of {INVALID_POLICIES}, got {invalid_action!r}")
@@ -68,8 +69,12 @@ class MeshVectorEnv(VectorEnv):
         self._seeded = False
         self._topologies: dict[tuple[bytes, bytes, bytes], int] = {}
         self.top_id = np.zeros(b, dtype=np.int64)
+        sized = hasattr(generator, "max_edges")
         if background is None:
-            background = b >= BACKGROUND_MIN_ENVS
+            background = b >= BACKGROUND_MIN_ENVS and sized
+        elif background and not sized:
+            raise EnvConfigError("background=True needs a generator with max_nodes and max_edges (the size of "
+                                 "its shared episode slots)")
         self.episodes = (BackgroundEpisodeSource(generator, b, mp_context=mp_context) if background
                          else EpisodeSource(generator, b))
 
@@ -78,8 +83,9 @@ class MeshVectorEnv(VectorEnv):
         """Append ``top``'s rows to the subclass's shape tables (its id is ``len(self._topologies)``)."""
         raise NotImplementedError
 
-    def _start(self, envs: np.ndarray, tid: int, top, episodes) -> None:
-        """Start ``episodes`` (of one mesh shape, table row ``tid``) in sub-environments ``envs``."""
+    def _start(self, group, tid: int) -> None:
+        """Start a group of drawn episodes (:class:`~qfp_env.episode_source.EpisodeGroup`, one mesh
+        shape, table row ``tid``) in its sub-environments."""
         raise NotImplementedError
 
     def _advance(self, a: np.ndarray, active: np.ndarray):
@@ -100,14 +106,9 @@ class MeshVectorEnv(VectorEnv):
     # ------------------------------------------------------------------ episodes
     def _load(self, rows: np.ndarray) -> None:
         """Start the next episode of each of ``rows`` (drawn from its own rng)."""
-        if rows.size == 0:
-            return
-        groups: dict[int, list] = {}
-        for r, ep in zip(rows.tolist(), self.episodes.take(rows)):
-            groups.setdefault(id(ep.topology), []).append((r, ep))
-        for members in groups.values():
-            top = members[0][1].topology
-            self._start(np.array([r for r, _ in members]), self._topology_id(top), top, [ep for _, ep in members])
+        if rows.size:
+            for group in self.episodes.take(rows):
+                self._start(group, self._topology_id(group.topology))
 
     def _topology_id(self, top) -> int:
         """Row of ``top`` in the shape tables: the sub-environments of one mesh shape share its arrays."""
@@ -208,4 +209,5 @@ class MeshVectorEnv(VectorEnv):
         return np.ascontiguousarray(a, dtype=np.int64)
 
     def close_extras(self, **kwargs) -> None:
-        self.episodes.close()
+        if getattr(self, "episodes", None) is not None:  # None when the constructor refused its arguments
+            self.episodes.close()

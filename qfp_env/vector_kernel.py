@@ -24,16 +24,24 @@ def observed(d, inv_scale):
 
 @njit(cache=True, nogil=True)
 def dijkstra_step(actions, active, top, indptr_t, dst_t, w, dist, pred, frontier, settled, obs_dist, inv_scale, target,
-                  steps, reopened, max_steps, invalid, terminated, truncated, path_buf, path_len, path_kg):
+                  steps, reopened, max_steps, optimum, step_reward, regret_coef, flags, reward, regret, penalty,
+                  path_buf, path_len, path_kg):
     """Settle ``actions[b]`` in every sub-environment b with ``active[b]``, as
-    ``DijkstraExpansionEnv.step``: an action that is not a frontier node only sets ``invalid[b]``
-    (nothing changes); settling the target writes its path (``path_buf[b, :path_len[b]]``) and fuel
-    (``path_kg[b]``, kg, summed along the path); otherwise the node's out-edges are relaxed."""
+    ``DijkstraExpansionEnv.step`` with ``ExpansionRegretReward``. ``flags`` (5, B) gets invalid,
+    terminated, truncated, valid (active and not invalid), ended (reached the target). An action
+    that is not a frontier node changes nothing; settling the target writes its path
+    (``path_buf[b, :path_len[b]]``), fuel (``path_kg[b]``, kg, summed along the path), ``regret``
+    and the regret ``penalty``; otherwise the node's out-edges are relaxed. ``reward``: 0 where
+    inactive or invalid (the caller sets the invalid penalty)."""
     n_env, cap = dist.shape
+    invalid, terminated, truncated, valid, ended = flags[0], flags[1], flags[2], flags[3], flags[4]
     for b in range(n_env):
         invalid[b] = False
         terminated[b] = False
         truncated[b] = False
+        valid[b] = False
+        ended[b] = False
+        reward[b] = 0.0
         if not active[b]:
             continue
         indptr, dst = indptr_t[top[b]], dst_t[top[b]]
@@ -42,11 +50,14 @@ def dijkstra_step(actions, active, top, indptr_t, dst_t, w, dist, pred, frontier
             invalid[b] = True
             terminated[b] = True
             continue
+        valid[b] = True
+        reward[b] = step_reward
         steps[b] += 1
         frontier[b, a] = 0
         settled[b, a] = 1
         if a == target[b]:
             terminated[b] = True
+            ended[b] = True
             n = 0
             u = a
             while u >= 0 and n < cap:
@@ -65,6 +76,9 @@ def dijkstra_step(actions, active, top, indptr_t, dst_t, w, dist, pred, frontier
                         total += w[b, e]
                         break
             path_kg[b] = total
+            regret[b] = (total - optimum[b]) / optimum[b] if optimum[b] > 0 else 0.0
+            penalty[b] = -regret_coef * max(regret[b], 0.0)
+            reward[b] = step_reward + penalty[b]
         else:
             du = dist[b, a]
             for e in range(indptr[a], indptr[a + 1]):
@@ -82,25 +96,12 @@ def dijkstra_step(actions, active, top, indptr_t, dst_t, w, dist, pred, frontier
 
 
 @njit(cache=True, nogil=True)
-def restart(rows, dist, pred, frontier, settled, obs_dist, steps, reopened):
-    """A fresh search from node 0 in each of ``rows`` (``EpisodeState.start``)."""
-    for b in rows:
-        dist[b, :] = np.inf
-        dist[b, 0] = 0.0
-        pred[b, :] = -1
-        frontier[b, :] = 0
-        frontier[b, 0] = 1
-        settled[b, :] = 0
-        obs_dist[b, :] = UNREACHED
-        obs_dist[b, 0] = 0.0
-        steps[b] = 0
-        reopened[b] = 0
-
-
-@njit(cache=True, nogil=True)
-def load_rows(rows, positions, weights, layer_of, position, layer, node_mask, w):
-    """Write the meshes of new episodes into ``rows``: positions (k, V, 3) (stored as float32, as
-    the single env's observation), weights (k, E) kg, layer_of (V,); padding beyond V cleared."""
+def start_episodes(rows, tid, positions, weights, layer_of, scale_kg, optimum_kg, optimum_expansions, max_steps_each,
+                   position, layer, node_mask, w, top, inv_scale, optimum, expansions, num_nodes, target, max_steps,
+                   dist, pred, frontier, settled, obs_dist, steps, reopened):
+    """Start drawn episodes of one mesh shape (table row ``tid``) in ``rows``: the mesh (positions
+    (k, V, 3) stored as float32, as the single env's observation; weights (k, E) kg), its padding
+    cleared, the per-episode numbers, and a fresh search from node 0 (``EpisodeState.start``)."""
     v, e = positions.shape[1], weights.shape[1]
     for j in range(rows.size):
         b = rows[j]
@@ -113,6 +114,23 @@ def load_rows(rows, positions, weights, layer_of, position, layer, node_mask, w)
         layer[b, v:] = -1
         node_mask[b, v:] = 0
         w[b, :e] = weights[j]
+        top[b] = tid
+        inv_scale[b] = 1.0 / scale_kg[j] if scale_kg[j] > 0 else 1.0
+        optimum[b] = optimum_kg[j]
+        expansions[b] = optimum_expansions[j]
+        num_nodes[b] = v
+        target[b] = v - 1
+        max_steps[b] = max_steps_each
+        dist[b, :] = np.inf
+        dist[b, 0] = 0.0
+        pred[b, :] = -1
+        frontier[b, :] = 0
+        frontier[b, 0] = 1
+        settled[b, :] = 0
+        obs_dist[b, :] = UNREACHED
+        obs_dist[b, 0] = 0.0
+        steps[b] = 0
+        reopened[b] = 0
 
 
 @njit(cache=True, nogil=True)

@@ -48,3 +48,57 @@ def test_vector_throughput(benchmark, mode):
         benchmark.pedantic(play, rounds=5, iterations=1, warmup_rounds=1)
     finally:
         venv.close()
+
+
+# ---------------------------------------------------------------- native vector env at B = 1024
+B = 1024
+BATCH_STEPS = 100  # batched steps per round: 102 400 env-steps
+
+
+def _desynchronised(venv, seed: int = 0):
+    """Reset, then end each sub-environment's first episode at a random step (an invalid action):
+    afterwards episodes end, and new meshes are drawn, spread over the steps as in training."""
+    obs, _ = venv.reset(seed=seed)
+    stop = np.random.default_rng(seed).integers(0, 128, venv.num_envs)
+    for t in range(130):
+        a = np.argmax(obs["action_mask"], axis=1)
+        a[stop == t] = -1
+        obs, *_ = venv.step(a)
+    return obs
+
+
+@pytest.mark.parametrize("kind", ["qfp-vector", "qfp-single", "cartpole-vector"])
+def test_env_steps_b1024(benchmark, kind):
+    """Env-steps per second on New York - Chicago: the native vector env at B = 1024 (first frontier
+    node as the action, as the single env's benchmark), the single env through gym.make, and
+    Gymnasium's CartPoleVectorEnv at the same B; rates = env_steps / mean."""
+    benchmark.group = "env-steps-1024"
+    if kind == "qfp-single":
+        env = gym.make("qfp/DijkstraExpansion-v0")
+        benchmark.extra_info.update(solver=kind, env_steps=STEPS, num_envs=1)
+        benchmark.pedantic(_play, args=(env, lambda o: int(o["action_mask"].argmax())), rounds=5, iterations=1,
+                           warmup_rounds=1)
+        return
+    if kind == "qfp-vector":
+        venv = gym.make_vec("qfp/DijkstraExpansion-v0", num_envs=B, vectorization_mode="vector_entry_point")
+        state = {"obs": _desynchronised(venv)}
+        choose = lambda o: np.argmax(o["action_mask"], axis=1)  # noqa: E731
+    else:
+        from gymnasium.envs.classic_control.cartpole import CartPoleVectorEnv
+
+        venv = CartPoleVectorEnv(num_envs=B)
+        state = {"obs": venv.reset(seed=0)[0]}
+        zeros = np.zeros(B, dtype=np.int64)
+        choose = lambda o: zeros  # noqa: E731
+
+    def play():
+        obs = state["obs"]
+        for _ in range(BATCH_STEPS):
+            obs, *_ = venv.step(choose(obs))
+        state["obs"] = obs
+
+    benchmark.extra_info.update(solver=kind, env_steps=B * BATCH_STEPS, num_envs=B)
+    try:
+        benchmark.pedantic(play, rounds=10, iterations=1, warmup_rounds=2)
+    finally:
+        venv.close()

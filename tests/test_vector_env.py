@@ -1,0 +1,241 @@
+"""The native vector environments against the single environments they batch.
+
+For the same seeds and actions, every sub-environment's observations, rewards, terminations,
+truncations and info values equal a single environment's stepped alongside (value for value:
+the batched kernels do the same float operations), under each Gymnasium 1.x autoreset mode,
+with episodes drawn in-process or ahead by the worker process, over random masked play with
+invalid actions mixed in (hypothesis).
+"""
+
+from __future__ import annotations
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.vector import AutoresetMode
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+
+import qfp_env
+from qfp_env import (
+    DijkstraExpansionVectorEnv,
+    EnvConfigError,
+    FlightPathVectorEnv,
+    InvalidActionError,
+)
+from qfp_env.reward import ExpansionRegretReward
+
+DIJKSTRA, FLIGHT = "qfp/DijkstraExpansion-v0", "qfp/FlightPath-v0"
+SMALL = {"route": "Philadelphia - Boston", "perturbations": 2}
+
+
+def _vec(env_id, num_envs, **kw):
+    return gym.make_vec(env_id, num_envs=num_envs, vectorization_mode="vector_entry_point", **kw)
+
+
+def _same(a, b) -> bool:
+    return np.array_equal(np.asarray(a), np.asarray(b))
+
+
+def _check_sub(obs, info, i, s_obs, s_info, where: str) -> None:
+    """Sub-environment i of the batched obs / info equals a single env's (keys in the single
+    env's info are present with their mask set; the others are absent for i)."""
+    assert set(obs) == set(s_obs), where
+    for k in s_obs:
+        assert _same(obs[k][i], s_obs[k]), (where, "obs", k)
+    _check_info(info, i, s_info, where)
+
+
+def _check_info(info, i, s_info, where: str) -> None:
+    for k, v in s_info.items():
+        assert k in info and info[f"_{k}"][i], (where, "missing info", k)
+        assert _same(info[k][i], v), (where, "info", k, info[k][i], v)
+    for k in info:
+        if not k.startswith("_") and k not in s_info and k not in ("final_obs", "final_info"):
+            assert not info[f"_{k}"][i], (where, "extra info", k)
+
+
+def _pick(rng, mask, p_invalid, n):
+    if mask.any() and rng.random() >= p_invalid:
+        return int(rng.choice(np.flatnonzero(mask)))
+    return int(rng.integers(-1, n + 2))
+
+
+def play_both(env_id, kw, num_envs, seed, steps, mode, p_invalid, background, action_seed):
+    """Step a vector env and num_envs single envs with the same actions; assert equality."""
+    venv = _vec(env_id, num_envs, autoreset_mode=mode, background=background, **kw)
+    singles = [gym.make(env_id, **kw).unwrapped for _ in range(num_envs)]
+    try:
+        obs, info = venv.reset(seed=seed)
+        for i, e in enumerate(singles):
+            _check_sub(obs, info, i, *e.reset(seed=seed + i), "reset")
+        rng = np.random.default_rng(action_seed)
+        pending = np.zeros(num_envs, dtype=bool)
+        n_act = venv.single_action_space.n
+        ended = 0
+        for t in range(steps):
+            actions = np.array([_pick(rng, obs["action_mask"][i], p_invalid, n_act) for i in range(num_envs)])
+            obs, reward, term, trunc, info = venv.step(actions)
+            done = np.zeros(num_envs, dtype=bool)
+            for i, e in enumerate(singles):
+                where = f"step {t} env {i}"
+                if pending[i]:  # NEXT_STEP: this step resets env i and ignores its action
+                    s_obs, s_info = e.reset()
+                    assert (reward[i], term[i], trunc[i]) == (0.0, False, False), where
+                    _check_sub(obs, info, i, s_obs, s_info, where)
+                    continue
+                s_obs, r, te, tr, s_info = e.step(int(actions[i]))
+                assert (reward[i], term[i], trunc[i]) == (r, te, tr), where
+                done[i] = te or tr
+                if done[i] and mode == "same_step":
+                    final = info["final_obs"][i]
+                    assert info["_final_obs"][i] and all(_same(final[k], s_obs[k]) for k in s_obs), where
+                    _check_info(info["final_info"], i, s_info, where + " final_info")
+                    s_obs, s_info = e.reset()
+                _check_sub(obs, info, i, s_obs, s_info, where)
+            ended += int(done.sum())
+            if mode == "next_step":
+                pending = done
+            elif mode == "disabled" and done.any():
+                obs, info = venv.reset(options={"reset_mask": done})
+                for i in np.flatnonzero(done):
+                    _check_sub(obs, info, i, *singles[i].reset(), f"step {t} reset_mask env {i}")
+        return ended
+    finally:
+        venv.close()
+
+
+@settings(max_examples=20, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**16), num_envs=st.integers(1, 4), mode=st.sampled_from(["next_step", "same_step",
+       "disabled"]), route=st.sampled_from(["Philadelphia - Boston", "paper"]), wind=st.sampled_from([None, "jet"]),
+       max_steps=st.sampled_from([None, 12]), p_invalid=st.sampled_from([0.0, 0.03]), action_seed=st.integers(0, 99))
+def test_dijkstra_vector_equals_single_envs(seed, num_envs, mode, route, wind, max_steps, p_invalid, action_seed):
+    kw = {"route": route, "perturbations": 2, "wind": wind, "max_steps": max_steps}
+    ended = play_both(DIJKSTRA, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed)
+    assert ended >= 0
+
+
+@settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(seed=st.integers(0, 2**16), num_envs=st.integers(1, 4), mode=st.sampled_from(["next_step", "same_step",
+       "disabled"]), route=st.sampled_from(["New York - Chicago", "paper"]), wind=st.sampled_from([None, "uniform"]),
+       p_invalid=st.sampled_from([0.0, 0.05]), action_seed=st.integers(0, 99))
+def test_flightpath_vector_equals_single_envs(seed, num_envs, mode, route, wind, p_invalid, action_seed):
+    kw = {"route": route, "perturbations": 2, "wind": wind}
+    assert play_both(FLIGHT, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed) > 0
+
+
+@pytest.mark.parametrize("env_id", [DIJKSTRA, FLIGHT])
+def test_background_worker_draws_the_same_episodes(env_id):
+    """Episodes drawn ahead by the worker process: the same trajectories, many episodes long."""
+    kw = {**SMALL, "max_steps": 15} if env_id == DIJKSTRA else SMALL
+    assert play_both(env_id, kw, 3, 11, 400, "next_step", 0.02, True, 5) > 20
+
+
+def test_make_vec_defaults_to_the_native_env_and_spaces_hold():
+    venv = gym.make_vec(DIJKSTRA, num_envs=3)
+    assert isinstance(venv.unwrapped, DijkstraExpansionVectorEnv)
+    assert venv.metadata["autoreset_mode"] is AutoresetMode.NEXT_STEP
+    obs, info = venv.reset(seed=0)
+    assert venv.observation_space.contains(obs)
+    for _ in range(30):
+        a = venv.action_space.sample()  # MaskedMultiDiscrete: valid actions from the current masks
+        assert all(obs["action_mask"][i, a[i]] for i in range(3))
+        obs, r, term, trunc, info = venv.step(a)
+        assert venv.observation_space.contains(obs)
+        assert "invalid_action" not in info
+    fp = gym.make_vec(FLIGHT, num_envs=2)
+    assert isinstance(fp.unwrapped, FlightPathVectorEnv)
+    obs, _ = fp.reset(seed=1)
+    assert fp.observation_space.contains(obs)
+
+
+def test_seeding_as_sync_vector_env():
+    a, b = _vec(DIJKSTRA, 3, **SMALL), _vec(DIJKSTRA, 3, **SMALL)
+    oa, _ = a.reset(seed=[5, None, 7])
+    ob, _ = b.reset(seed=[5, 9, 7])
+    assert _same(oa["position"][0], ob["position"][0]) and _same(oa["position"][2], ob["position"][2])
+    oc, _ = b.reset(seed=5)  # int: sub-environment i gets 5 + i
+    single = gym.make(DIJKSTRA, **SMALL)
+    for i in range(3):
+        assert _same(oc["position"][i], single.reset(seed=5 + i)[0]["position"])
+    with pytest.raises(EnvConfigError, match="3 seeds"):
+        a.reset(seed=[1, 2])
+
+
+def test_copy_gives_fresh_arrays_and_copy_false_the_envs_own():
+    venv = _vec(DIJKSTRA, 2, **SMALL)
+    obs, info = venv.reset(seed=0)
+    keep = {k: v.copy() for k, v in obs.items()}
+    obs2, *_ = venv.step(np.argmax(obs["action_mask"], axis=1))
+    assert all(_same(obs[k], keep[k]) for k in obs)  # the step changed nothing already returned
+    assert not np.shares_memory(obs["distance"], obs2["distance"])
+    own = _vec(DIJKSTRA, 2, copy=False, **SMALL)
+    o, _ = own.reset(seed=0)
+    assert o["distance"] is own.unwrapped.obs_distance and o["action_mask"] is own.unwrapped.frontier
+
+
+def test_invalid_actions_penalize_or_raise_without_stepping():
+    venv = _vec(DIJKSTRA, 2, **SMALL)
+    obs, _ = venv.reset(seed=0)
+    obs, r, term, trunc, info = venv.step(np.array([-5, int(np.argmax(obs["action_mask"][1]))]))
+    assert r[0] == -100.0 and term[0] and info["_invalid_action"][0] and not info["_invalid_action"][1]
+    assert "not a frontier node" in info["message"][0]
+    strict = _vec(DIJKSTRA, 2, invalid_action="raise", **SMALL)
+    obs, _ = strict.reset(seed=0)
+    before = (strict.unwrapped.dist.copy(), strict.unwrapped.frontier.copy(), strict.unwrapped.steps.copy())
+    with pytest.raises(InvalidActionError, match="sub-environment 1: action 999"):
+        strict.step(np.array([0, 999]))
+    after = (strict.unwrapped.dist, strict.unwrapped.frontier, strict.unwrapped.steps)
+    assert all(_same(x, y) for x, y in zip(before, after))  # nothing was stepped, env 0 included
+    for bad in (np.zeros(3, dtype=int), np.zeros(2), [[0, 0]]):
+        with pytest.raises(InvalidActionError, match="2 integers"):
+            strict.step(bad)
+
+
+@pytest.mark.parametrize("kwargs, match", [
+    ({"num_envs": 0}, "num_envs"), ({"autoreset_mode": "later"}, "autoreset_mode"),
+    ({"render_mode": "ansi"}, "does not render"), ({"invalid_action": "ignore"}, "invalid_action"),
+    ({"reward": lambda s, a, t: (0.0, {})}, "ExpansionRegretReward"),
+    ({"reward": ExpansionRegretReward(), "step_reward": -2.0}, "not both"), ({"capacity": 3}, "capacity"),
+    ({"route": "Nowhere - Somewhere"}, "route"), ({"invalid_penalty": float("nan")}, "invalid_penalty"),
+])
+def test_bad_configuration_is_refused(kwargs, match):
+    kw = {"num_envs": 2, **kwargs}
+    with pytest.raises(EnvConfigError, match=match):
+        DijkstraExpansionVectorEnv(**kw)
+
+
+def test_bad_reset_and_step_calls():
+    venv = DijkstraExpansionVectorEnv(2, **SMALL)
+    with pytest.raises(EnvConfigError, match="reset"):
+        venv.step(np.zeros(2, dtype=int))
+    with pytest.raises(EnvConfigError, match="reset_mask"):
+        venv.reset(seed=0, options={"reset_mask": np.ones(3, dtype=bool)})
+    with pytest.raises(EnvConfigError, match="unknown reset options"):
+        venv.reset(seed=0, options={"low": 0})
+
+
+class _Failing(qfp_env.FixedRoute):
+    """A generator whose third draw fails (in the worker process)."""
+
+    def draw_batch(self, rngs):
+        if any(rng.random() < 0 for rng in rngs) or getattr(self, "_draws", 0) >= 2:
+            raise RuntimeError("no mesh today")
+        self._draws = getattr(self, "_draws", 0) + 1
+        return super().draw_batch(rngs)
+
+
+def test_worker_errors_and_a_dead_worker_are_reported():
+    venv = DijkstraExpansionVectorEnv(2, _Failing("Philadelphia - Boston", perturbations=1), background=True)
+    with pytest.raises(EnvConfigError, match="no mesh today"):
+        obs, _ = venv.reset(seed=0)  # first episodes, then the worker fails drawing the next ones
+        for _ in range(200):
+            obs, *_ = venv.step(np.argmax(obs["action_mask"], axis=1))
+    venv.close()
+    dead = DijkstraExpansionVectorEnv(2, **SMALL, background=True)
+    obs, _ = dead.reset(seed=0)
+    dead.episodes._proc.kill()
+    dead.episodes._proc.join()
+    with pytest.raises(EnvConfigError, match="worker process died"):
+        for _ in range(200):
+            obs, *_ = dead.step(np.argmax(obs["action_mask"], axis=1))

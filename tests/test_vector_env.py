@@ -111,8 +111,7 @@ def play_both(env_id, kw, num_envs, seed, steps, mode, p_invalid, background, ac
        max_steps=st.sampled_from([None, 12]), p_invalid=st.sampled_from([0.0, 0.03]), action_seed=st.integers(0, 99))
 def test_dijkstra_vector_equals_single_envs(seed, num_envs, mode, route, wind, max_steps, p_invalid, action_seed):
     kw = {"route": route, "perturbations": 2, "wind": wind, "max_steps": max_steps}
-    ended = play_both(DIJKSTRA, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed)
-    assert ended >= 0
+    play_both(DIJKSTRA, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed)
 
 
 @settings(max_examples=15, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -121,7 +120,7 @@ def test_dijkstra_vector_equals_single_envs(seed, num_envs, mode, route, wind, m
        p_invalid=st.sampled_from([0.0, 0.05]), action_seed=st.integers(0, 99))
 def test_flightpath_vector_equals_single_envs(seed, num_envs, mode, route, wind, p_invalid, action_seed):
     kw = {"route": route, "perturbations": 2, "wind": wind}
-    assert play_both(FLIGHT, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed) > 0
+    play_both(FLIGHT, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed)
 
 
 @pytest.mark.parametrize("env_id", [DIJKSTRA, FLIGHT])

@@ -15,6 +15,7 @@ from . import (
     baselines,
     crossover,
     emulator_validation,
+    env_speed,
     noise_tolerance,
     packing_study,
     quito,
@@ -44,6 +45,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "crossover": lambda: _from_results("crossover", lambda rows, d: crossover.markdown(d)),
     "sdk-sweep": lambda: sdk_sweep.summary_markdown(load_results("compare")),
     "baselines": lambda: baselines.markdown(load_results("baselines")),
+    "env-speed": lambda: env_speed.markdown(load_results("env_speed")),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

@@ -238,3 +238,20 @@ def test_worker_errors_and_a_dead_worker_are_reported():
     with pytest.raises(EnvConfigError, match="worker process died"):
         for _ in range(200):
             obs, *_ = dead.step(np.argmax(obs["action_mask"], axis=1))
+
+
+def test_readme_speed_table_is_the_committed_measurement():
+    """The README's table is rendered from results/env_speed.json, whose rates are its own
+    env-steps over mean times; and the measured ratios are the ones the issue asked for."""
+    from pathlib import Path
+
+    from qfp_app import env_speed
+    from qfp_app.readme import load_results, sections
+
+    data = load_results("env_speed")
+    readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
+    assert sections(readme)["env-speed"] == env_speed.markdown(data)
+    for row in data["rows"]:
+        assert row["rate_per_s"] == pytest.approx(row["env_steps"] / row["mean_s"])
+    assert env_speed.ratios(data["rows"]) == pytest.approx(data["ratios"])
+    assert next(r for r in data["rows"] if r["solver"] == "qfp-vector")["rate_per_s"] >= 1e6

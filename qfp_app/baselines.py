@@ -1,7 +1,7 @@
 """The baselines table of ``qfp/DijkstraExpansion-v0`` (as environment suites such as Jumanji and
 BlueSky-Gym show one): random masked play, greedy (the smallest tentative distance: Dijkstra itself),
-quantum minimum finding (emulator, ideal and at two noise levels) and MaskablePPO after a fixed training
-budget, on the paper's nine routes and on random airport pairs, seeded; mean and 95 % interval of
+quantum minimum finding (emulator, ideal and at two noise levels), sb3-contrib's MaskablePPO and RLlib's
+PPO with its action-masking module after the same training budget in env steps, on the paper's nine routes and on random airport pairs, seeded; mean and 95 % interval of
 expansions, fuel regret and return. Every episode is a cell of the sweep runner (:mod:`.sweeps`).
 """
 
@@ -24,7 +24,9 @@ from .noise_tolerance import CountingFinder
 from .records import provenance, write_csv, write_json
 from .sweeps import Grid, run_sweep
 
-POLICIES = ("random", "greedy", "quantum", "quantum-p2=1e-3", "quantum-p2=1e-2", "maskable-ppo")
+POLICIES = ("random", "greedy", "quantum", "quantum-p2=1e-3", "quantum-p2=1e-2", "maskable-ppo", "rllib-ppo")
+#: RLlib PPO's env steps per training iteration (its budget is rounded up to whole iterations)
+RLLIB_BATCH = 2048
 NOISE = {"quantum-p2=1e-3": 1e-3, "quantum-p2=1e-2": 1e-2}
 AIRPORTS = ("KATL", "KBOS", "KDEN", "KDFW", "KIAH", "KJFK", "KLAX", "KMIA", "KMSP", "KORD", "KPHX", "KSEA",
             "KSFO", "EGLL", "LFPG", "EDDF")
@@ -65,6 +67,28 @@ class PPOPolicy:
 
 
 @lru_cache(maxsize=2)
+def _load_rllib(path: str):
+    from qfp_env import rllib
+
+    return rllib.RLlibPolicy(rllib.load_module(path))
+
+
+def train_rllib(path, *, steps: int = 20_000, seed: int = 0, batch: int = RLLIB_BATCH) -> str:
+    """RLlib PPO (action masking, 2 env runners on the native vector env) trained on the nine paper
+    routes for ``steps`` env steps (whole iterations of ``batch``); the checkpoint is saved at
+    ``path`` and reused when it is already there."""
+    out = Path(path).resolve()
+    if (out / "learner_group").exists():
+        return str(out)
+    from qfp_env import rllib
+
+    batch = min(batch, steps)
+    rllib.train("paper", iterations=math.ceil(steps / batch), checkpoint=str(out), seed=seed, train_batch_size=batch,
+                minibatch_size=min(256, batch), num_env_runners=2, num_envs_per_env_runner=4)
+    return str(out)
+
+
+@lru_cache(maxsize=2)
 def _load_model(path: str):
     from sb3_contrib import MaskablePPO
 
@@ -89,11 +113,11 @@ def train_ppo(path, *, steps: int = 20_000, seed: int = 0) -> Path:
     return out.with_suffix(".zip") if out.suffix != ".zip" else out
 
 
-def episode_cell(policy: str, route: str, seed: int, model: str = "") -> dict:
+def episode_cell(policy: str, route: str, seed: int, model: str = "", rllib_model: str = "") -> dict:
     """One seeded episode of ``policy`` on ``route`` (a sweep cell): expansions, fuel regret, return."""
     if policy not in POLICIES:
         raise ValueError(f"unknown policy {policy!r}; allowed: {POLICIES}")
-    kw = {"capacity": PPO_CAPACITY} if policy == "maskable-ppo" else {}
+    kw = {"capacity": PPO_CAPACITY} if policy in ("maskable-ppo", "rllib-ppo") else {}
     env = gym.make("qfp/DijkstraExpansion-v0", route=route, **kw)
     if policy == "random":
         pol = RandomMaskedPolicy(seed)
@@ -103,6 +127,10 @@ def episode_cell(policy: str, route: str, seed: int, model: str = "") -> dict:
         if not model:
             raise ValueError("policy 'maskable-ppo' needs model= (a path from train_ppo)")
         pol = PPOPolicy(_load_model(model))
+    elif policy == "rllib-ppo":
+        if not rllib_model:
+            raise ValueError("policy 'rllib-ppo' needs rllib_model= (a checkpoint from train_rllib)")
+        pol = _load_rllib(rllib_model)
     else:  # Dürr-Høyer on the (noisy) emulator, counting its oracle calls and the calls to each minimum
         noise = NOISE.get(policy)
         finder = CountingFinder(None if noise is None else uniform_noise(noise / 10, noise), np.random.default_rng(seed))
@@ -119,9 +147,10 @@ def episode_cell(policy: str, route: str, seed: int, model: str = "") -> dict:
             "calls_to_minimum": None if to_best is None else int(to_best)}
 
 
-def grid(routes: list[str], policies=POLICIES, seeds: int = 5, model: str = "") -> Grid:
+def grid(routes: list[str], policies=POLICIES, seeds: int = 5, model: str = "", rllib_model: str = "") -> Grid:
     return Grid("baselines", "qfp_app.baselines:episode_cell",
-                {"policy": list(policies), "route": list(routes), "model": [model]}, seeds=seeds)
+                {"policy": list(policies), "route": list(routes), "model": [model], "rllib_model": [rllib_model]},
+                seeds=seeds)
 
 
 def _ci(x: list[float]) -> tuple[float, float]:
@@ -161,28 +190,29 @@ def markdown(data: dict) -> str:
                      f"{s['expansions_ratio']:.2f} ± {s['expansions_ci']:.2f} | {regret} | "
                      f"{s['return']:.1f} ± {s['return_ci']:.1f} | {calls} |")
     prov = data["provenance"]
-    return ("\n".join(lines) + f"\n\nMean ± 95 % interval over seeds {data['seeds']} per route; MaskablePPO trained "
-            f"{data['ppo_steps']} steps on the paper routes. Random routes: {', '.join(data['random_routes'])}. "
+    return ("\n".join(lines) + f"\n\nMean ± 95 % interval over seeds {data['seeds']} per route; MaskablePPO and RLlib PPO "
+            f"(action masking, 2 env runners) trained {data['ppo_steps']} env steps each on the paper routes. Random routes: {', '.join(data['random_routes'])}. "
             f"Made by `{data['command']}` on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
             f"{prov['date_utc']} UTC.\n")
 
 
 def study(out_dir, *, random_count: int = 6, seeds: int = 5, ppo_steps: int = 20_000, routes=None, executor=None,
           progress=None, seed: int = 0) -> dict:
-    """Train MaskablePPO, then every (policy, route, seed) episode through the sweep runner."""
+    """Train MaskablePPO and RLlib PPO, then every (policy, route, seed) episode through the sweep runner."""
     out = Path(out_dir)
     paper = [r.name for r in PAPER_ROUTES] if routes is None else list(routes)
     rand = random_routes(random_count, seed)
     model = str(train_ppo(out / "sweeps" / f"maskable_ppo_{ppo_steps}", steps=ppo_steps, seed=seed))
-    rows = run_sweep(grid(paper + rand, seeds=seeds, model=model), out / "sweeps", executor=executor,
-                     progress=progress)
+    rllib_model = train_rllib(out / "sweeps" / f"rllib_ppo_{ppo_steps}", steps=ppo_steps, seed=seed)
+    rows = run_sweep(grid(paper + rand, seeds=seeds, model=model, rllib_model=rllib_model), out / "sweeps",
+                     executor=executor, progress=progress)
     return {"rows": rows, "summary": summarize(rows, set(paper)), "seeds": seeds, "ppo_steps": ppo_steps,
             "paper_routes": paper, "random_routes": rand}
 
 
 def write(result: dict, out_dir, command: str) -> list[Path]:
     out = Path(out_dir)
-    rows = [{k: v for k, v in r.items() if k != "model"} for r in result["rows"]]
+    rows = [{k: v for k, v in r.items() if k not in ("model", "rllib_model")} for r in result["rows"]]
     meta = {k: v for k, v in result.items() if k != "rows"}
     return [write_csv(rows, out / "baselines.csv"), write_csv(result["summary"], out / "baselines_summary.csv"),
             write_json({"rows": rows, **meta, "command": command, "provenance": provenance()}, out / "baselines.json")]

@@ -26,6 +26,7 @@ from qfp_quantum.noise import uniform_noise
 
 from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
+from .sweeps import Grid, run_sweep
 
 P2 = (1e-5, 1e-4, 1e-3, 3e-3, 1e-2, 3e-2, 1e-1)
 IDEAL, DEPOLARIZED = "ideal", "depolarized"
@@ -60,7 +61,10 @@ class CountingFinder:
 
 
 def run_cell(route: str, level, seed: int) -> dict:
-    """One quantum Dijkstra run: route (paper route name), level (p2, IDEAL or DEPOLARIZED), seed."""
+    """One quantum Dijkstra run: route (paper route name), level (p2 as a number or its string,
+    IDEAL or DEPOLARIZED), seed."""
+    if isinstance(level, str) and level not in (IDEAL, DEPOLARIZED):
+        level = float(level)
     mesh = paper_route(route).mesh(seed=0)
     best = shortest_path(mesh).cost_kg
     finder = CountingFinder(noise_for(level), np.random.default_rng(seed))
@@ -70,28 +74,18 @@ def run_cell(route: str, level, seed: int) -> dict:
             "oracle_calls": finder.calls, "calls_to_best": finder.calls_to_best, "extractions": finder.extractions}
 
 
-def grid(quick: bool = False, seeds: int = 20) -> list[tuple]:
+def grid(quick: bool = False, seeds: int = 20) -> Grid:
+    """(route, level, seed) cells for the sweep runner; levels as strings ("ideal", "0.001", ...), as
+    the rows name them."""
     routes = ["Philadelphia - Boston"] if quick else [r.name for r in PAPER_ROUTES]
     levels = [IDEAL, 1e-2, DEPOLARIZED] if quick else [IDEAL, *P2, DEPOLARIZED]
-    return [(r, lv, s) for r in routes for lv in levels for s in range(2 if quick else seeds)]
+    return Grid("noise_tolerance", "qfp_app.noise_tolerance:run_cell",
+                {"route": routes, "level": [str(lv) for lv in levels]}, seeds=2 if quick else seeds)
 
 
-def sweep(cells, executor: Executor | None = None, progress=None) -> list[dict]:
-    """Run every (route, level, seed) cell, serially or on ``executor``; rows in cell order."""
-    if executor is None:
-        rows = []
-        for c in cells:
-            rows.append(run_cell(*c))
-            if progress:
-                progress()
-        return rows
-    futures = [executor.submit(run_cell, *c) for c in cells]
-    rows = []
-    for f in futures:
-        rows.append(f.result())
-        if progress:
-            progress()
-    return rows
+def sweep(grid_: Grid, out_dir, executor: Executor | None = None, progress=None) -> list[dict]:
+    """Every cell through the sweep runner (streamed to OUT_DIR, resumable), serially or on ``executor``."""
+    return run_sweep(grid_, out_dir, executor=executor, progress=progress)
 
 
 def _mean_ci(x) -> tuple[float, float, float]:

@@ -16,6 +16,7 @@ from . import (
     crossover,
     emulator_validation,
     env_speed,
+    learning_curves,
     noise_tolerance,
     packing_study,
     quito,
@@ -46,6 +47,7 @@ SECTIONS: dict[str, Callable[[], str]] = {
     "sdk-sweep": lambda: sdk_sweep.summary_markdown(load_results("compare")),
     "baselines": lambda: baselines.markdown(load_results("baselines")),
     "env-speed": lambda: env_speed.markdown(load_results("env_speed")),
+    "learning-curves": lambda: learning_curves.markdown(load_results("learning_curves")),
     "packing": lambda: _from_results("packing", lambda rows, d: packing_study.markdown(rows) + "\n"
                                      + packing_study.packed_markdown(d["packed"])),
 }

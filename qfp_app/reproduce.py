@@ -14,17 +14,18 @@ from __future__ import annotations
 
 import time
 from collections import Counter
-from dataclasses import dataclass
+from dataclasses import asdict, dataclass, fields
 from pathlib import Path
 
 import numpy as np
 
-from qfp_graph import CATEGORIES, PAPER_ROUTES, shortest_path
+from qfp_graph import CATEGORIES, PAPER_ROUTES, paper_route, shortest_path
 from qfp_quantum import QuantumMinFinder, gate_counts, grover_round
 from qfp_quantum.modalities import available_profiles, estimate, load_profile
 
 from . import quito
 from .plots import pyplot
+from .sweeps import Grid, run_sweep
 from .tables import paper_route_rows, routes_markdown
 
 TABLE3_GATES = ("X", "H", "CX", "MEAS_Z")
@@ -65,31 +66,48 @@ def _round_cost(key, profiles, cache):
     return cache[key]
 
 
-def run_routes(routes=PAPER_ROUTES, *, seed: int = 0, progress=None) -> list[RouteRun]:
+_ROUND_COSTS: dict = {}  # one process's cache of round costs (gate counts, times) by (n, k, marked)
+
+
+def route_cell(route: str, seed: int = 0) -> dict:
+    """One paper route (a sweep cell): quantum Dijkstra on the emulator, every round's gate counts and
+    times per profile, and the measured classical heap Dijkstra; a :class:`RouteRun` as a dict."""
+    r = paper_route(route)
     profiles = [load_profile(p) for p in available_profiles()]
-    cache: dict = {}
-    out = []
-    for r in routes:
-        mesh = r.mesh(seed=seed)
-        t0 = time.perf_counter()
-        shortest_path(mesh, "heap")
-        classical = time.perf_counter() - t0
-        finder = QuantumMinFinder("emulator", seed=seed, record=True)
-        q = shortest_path(mesh, "minfinder", min_finder=finder)
-        counts: Counter = Counter()
-        serial = dict.fromkeys((p.name for p in profiles), 0.0)
-        crit = dict(serial)
-        for key in finder.rounds:
-            c, s, cp = _round_cost(key, profiles, cache)
-            counts.update(c)
-            for nm in serial:
-                serial[nm] += s[nm]
-                crit[nm] += cp[nm]
-        out.append(RouteRun(r.name, r.category, len(finder.rounds), int(q.min_finder["oracle_calls"]), q.exact,
-                            dict(counts), serial, crit, classical))
-        if progress:
-            progress()
-    return out
+    mesh = r.mesh(seed=seed)
+    t0 = time.perf_counter()
+    shortest_path(mesh, "heap")
+    classical = time.perf_counter() - t0
+    finder = QuantumMinFinder("emulator", seed=seed, record=True)
+    q = shortest_path(mesh, "minfinder", min_finder=finder)
+    counts: Counter = Counter()
+    serial = dict.fromkeys((p.name for p in profiles), 0.0)
+    crit = dict(serial)
+    for key in finder.rounds:
+        c, s, cp = _round_cost(key, profiles, _ROUND_COSTS)
+        counts.update(c)
+        for nm in serial:
+            serial[nm] += s[nm]
+            crit[nm] += cp[nm]
+    return asdict(RouteRun(r.name, r.category, len(finder.rounds), int(q.min_finder["oracle_calls"]), q.exact,
+                           dict(counts), serial, crit, classical))
+
+
+def run_routes(routes=PAPER_ROUTES, *, seed: int = 0, progress=None, out_dir=None, executor=None) -> list[RouteRun]:
+    """Every route as a cell; with ``out_dir`` through the sweep runner (streamed there, resumable,
+    on ``executor`` if given), else one after another in this process."""
+    names = [r.name for r in routes]
+    if out_dir is None:
+        rows = []
+        for name in names:
+            rows.append(route_cell(name, seed))
+            if progress:
+                progress()
+    else:
+        grid = Grid("paper_routes", "qfp_app.reproduce:route_cell", {"route": names, "seed": [seed]})
+        rows = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    keep = {f.name for f in fields(RouteRun)}
+    return [RouteRun(**{k: v for k, v in row.items() if k in keep}) for row in rows]
 
 
 def table3_markdown(runs: list[RouteRun]) -> str:
@@ -160,13 +178,14 @@ def quito_section(rows: list[dict], png_name: str) -> list[str]:
     ]
 
 
-def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None) -> dict:
+def report(out_dir, *, quick: bool = False, seed: int = 0, progress=None, executor=None) -> dict:
     """Write ``out_dir/report.md`` and its figures; quick: one route per category, Quito with 1 and 2
-    iterations and fewer bootstrap rounds."""
+    iterations and fewer bootstrap rounds. The routes are sweep cells (``out_dir/sweeps``, resumable;
+    on ``executor`` if given)."""
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
     routes = [next(r for r in PAPER_ROUTES if r.category == c) for c in CATEGORIES] if quick else list(PAPER_ROUTES)
-    runs = run_routes(routes, seed=seed, progress=progress)
+    runs = run_routes(routes, seed=seed, progress=progress, out_dir=out / "sweeps", executor=executor)
     quito_rows = quito.run_quito((1, 2) if quick else (1, 2, 3), shots=4000, seed=seed, bootstrap=20 if quick else 100)
     quito_files = quito.write_quito(quito_rows, out)
     png = out / "route_times.png"

@@ -24,6 +24,7 @@ from qfp_quantum.modalities import available_profiles, estimate
 from .count_table import round_counts
 from .plots import pyplot
 from .records import provenance, write_csv, write_json
+from .sweeps import Grid, run_sweep
 
 SWEEP_MAX_SIM_QUBITS = 20  # larger state vectors are refused by the sweep (time, not memory)
 EMIT_TARGETS = ("cirq", "qiskit", "braket", "qasm3")
@@ -39,48 +40,79 @@ def _timed(fn, *args, repeat: int = 3, **kwargs):
     return out, best
 
 
-def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), *, shots: int = 1000,
-          backends=BACKENDS, qiskit_levels=(0, 1, 2, 3), ft: bool = True, seed: int = 0, progress=None) -> list[dict]:
+def _values(n: int, sizes, seed: int) -> np.ndarray:
+    """The values of size ``n``: the permutations are drawn from one rng over ``sizes`` in order, so
+    every cell of the sweep gets what a loop over the sizes would draw."""
     rng = np.random.default_rng(seed)
+    for m in sizes:
+        values = rng.permutation(m).astype(float)
+        if m == n:
+            return values
+    raise ValueError(f"N = {n} is not one of the sweep's sizes {tuple(sizes)}")
+
+
+def sdk_cell(N: int, oracle: str, sizes, shots: int = 1000, backends=BACKENDS, qiskit_levels=(0, 1, 2, 3),
+             ft: bool = True, seed: int = 0) -> dict:
+    """One (N, oracle) cell: emission time per framework, gate counts (qfp and each SDK's compiler),
+    simulation time and success per backend, time per modality, fault-tolerant estimates;
+    ``{"rows": [...]}``. Timing cells should run one at a time (serial engine) to be comparable."""
+    n = int(N)
+    values = _values(n, sizes, seed)
     rows = []
-    for n in sizes:
-        values = rng.permutation(n).astype(float)
-        for oracle in oracles:
-            base = {"N": n, "oracle": oracle}
-            c, t_build = _timed(grover_round, values, float(n // 4), 1, oracle=oracle)
-            base.update(qubits=c.num_qubits, build_s=t_build)
-            for target in EMIT_TARGETS:
-                _, t_emit = _timed(emit, c, target)
-                rows.append({**base, "kind": "emit", "framework": target, "seconds": t_emit})
-            rows += [{**base, **{k: v for k, v in r.items() if k != "qubits"}}
-                     for r in round_counts(c, levels=qiskit_levels, seed=seed, sdks=True)]
-            for b in backends:
-                row = {**base, "kind": "simulate", "framework": b, "shots": shots}
-                try:
-                    if b != "emulator" and c.num_qubits > SWEEP_MAX_SIM_QUBITS:
-                        raise CapacityError(f"sweep limit: {c.num_qubits} qubits > {SWEEP_MAX_SIM_QUBITS}")
-                    check_capacity(c.num_qubits, b)
-                    counts, t = _timed(run, c, backend=b, shots=shots, seed=seed, repeat=1)
-                    marked = sum(v for i, v in counts.items() if i < n and values[i] < n // 4)
-                    row.update(seconds=t, success_fraction=marked / shots)
-                except CapacityError as exc:
-                    row.update(refused=str(exc))
-                rows.append(row)
-            for prof in available_profiles():
-                e = estimate(c, prof)
-                rows.append({**base, "kind": "modality", "framework": prof, "serial_s": e.serial_s,
-                             "critical_path_s": e.critical_path_s})
-            if ft:
-                for preset in PRESETS:
-                    f = fault_tolerant_estimate(c, preset)
-                    rows.append({**base, "kind": "fault-tolerant", "framework": f"qdk:{preset}",
-                                 "qubit_model": f.qubit_model, "logical_qubits": f.logical_qubits,
-                                 "physical_qubits": f.physical_qubits, "code_distance": f.code_distance,
-                                 "code_cycle_s": f.code_cycle_s, "runtime_s": f.runtime_s,
-                                 "t_states": f.t_states, "error": f.error})
-            if progress:
-                progress()
-    return rows
+    base = {"N": n, "oracle": oracle}
+    c, t_build = _timed(grover_round, values, float(n // 4), 1, oracle=oracle)
+    base.update(qubits=c.num_qubits, build_s=t_build)
+    for target in EMIT_TARGETS:
+        _, t_emit = _timed(emit, c, target)
+        rows.append({**base, "kind": "emit", "framework": target, "seconds": t_emit})
+    rows += [{**base, **{k: v for k, v in r.items() if k != "qubits"}}
+             for r in round_counts(c, levels=tuple(qiskit_levels), seed=seed, sdks=True)]
+    for b in backends:
+        row = {**base, "kind": "simulate", "framework": b, "shots": shots}
+        try:
+            if b != "emulator" and c.num_qubits > SWEEP_MAX_SIM_QUBITS:
+                raise CapacityError(f"sweep limit: {c.num_qubits} qubits > {SWEEP_MAX_SIM_QUBITS}")
+            check_capacity(c.num_qubits, b)
+            counts, t = _timed(run, c, backend=b, shots=shots, seed=seed, repeat=1)
+            marked = sum(v for i, v in counts.items() if i < n and values[i] < n // 4)
+            row.update(seconds=t, success_fraction=marked / shots)
+        except CapacityError as exc:
+            row.update(refused=str(exc))
+        rows.append(row)
+    for prof in available_profiles():
+        e = estimate(c, prof)
+        rows.append({**base, "kind": "modality", "framework": prof, "serial_s": e.serial_s,
+                     "critical_path_s": e.critical_path_s})
+    if ft:
+        for preset in PRESETS:
+            f = fault_tolerant_estimate(c, preset)
+            rows.append({**base, "kind": "fault-tolerant", "framework": f"qdk:{preset}",
+                         "qubit_model": f.qubit_model, "logical_qubits": f.logical_qubits,
+                         "physical_qubits": f.physical_qubits, "code_distance": f.code_distance,
+                         "code_cycle_s": f.code_cycle_s, "runtime_s": f.runtime_s,
+                         "t_states": f.t_states, "error": f.error})
+    return {"rows": rows}
+
+
+def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), *, shots: int = 1000,
+          backends=BACKENDS, qiskit_levels=(0, 1, 2, 3), ft: bool = True, seed: int = 0, progress=None,
+          out_dir=None, executor=None) -> list[dict]:
+    """Every (N, oracle) cell's rows; with ``out_dir`` through the sweep runner (streamed there,
+    resumable, on ``executor`` if given), else one after another in this process."""
+    params = {"sizes": list(sizes), "shots": shots, "backends": list(backends), "qiskit_levels": list(qiskit_levels),
+              "ft": ft}
+    if out_dir is None:
+        cells = []
+        for n in sizes:
+            for oracle in oracles:
+                cells.append(sdk_cell(n, oracle, seed=seed, **params))
+                if progress:
+                    progress()
+    else:
+        grid = Grid("sdk_sweep", "qfp_app.sdk_sweep:sdk_cell",
+                    {"N": list(sizes), "oracle": list(oracles), **{k: [v] for k, v in params.items()}, "seed": [seed]})
+        cells = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    return [row for cell in cells for row in cell["rows"]]
 
 
 def _loop_argmin(lst: list) -> int:

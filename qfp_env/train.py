@@ -62,3 +62,22 @@ def train(route: str = "Philadelphia - Boston", steps: int = 2048, seed: int = 0
     model.learn(total_timesteps=steps)
     after = evaluate(model, _make_env(route, seed + 1), episodes)
     return {"route": route, "steps": steps, "before": before, "after": after}
+
+
+def train_with_monitor(route: str = "paper", *, steps: int = 20_000, seed: int = 0, n_steps: int = 256):
+    """Train MaskablePPO ``steps`` env steps; returns the return and length of every episode it
+    played (SB3's Monitor), for a learning curve."""
+    if steps < 1:
+        raise EnvConfigError(f"steps must be >= 1, got {steps}")
+    torch = _sb3("torch")
+    MaskablePPO = _sb3("sb3_contrib").MaskablePPO
+    Monitor = _sb3("stable_baselines3.common.monitor").Monitor
+    ActionMasker = _sb3("sb3_contrib.common.wrappers").ActionMasker
+
+    torch.manual_seed(seed)
+    torch.set_num_threads(1)
+    env = Monitor(ActionMasker(gym.make("qfp/DijkstraExpansion-v0", route=route), lambda e: e.unwrapped.action_masks()))
+    env.reset(seed=seed)
+    model = MaskablePPO("MultiInputPolicy", env, n_steps=n_steps, batch_size=64, seed=seed, verbose=0, device="cpu")
+    model.learn(total_timesteps=steps)
+    return np.array(env.get_episode_rewards()), np.array(env.get_episode_lengths())

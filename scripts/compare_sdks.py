@@ -1,7 +1,10 @@
 #!/usr/bin/env python3
 """Cross-framework and cross-modality comparison of one Grover round, N = 4 ... 256.
 
-Usage: .venv/bin/python scripts/compare_sdks.py [--quick] [--out out/] [--shots 1000] [--no-ft]
+Each (N, oracle) is a sweep cell streamed to OUT/sweeps/ (an interrupted run resumes); its timings are
+comparable when the cells run one at a time (the default --engine serial); --engine process|ray
+(--workers, --address) trades that for throughput.
+Usage: .venv/bin/python scripts/compare_sdks.py [--quick] [--out out/] [--shots 1000] [--no-ft] [--engine E]
 Writes OUT/compare.csv, OUT/compare.json (with versions and machine) and four PNG plots.
 """
 
@@ -15,6 +18,7 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app.sdk_sweep import classical_min_times, durr_hoyer_rounds, sweep, write
+from qfp_app.sweeps import ENGINES, make_executor
 
 
 def main(argv=None) -> int:
@@ -23,14 +27,23 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="out")
     ap.add_argument("--shots", type=int, default=1000)
     ap.add_argument("--no-ft", action="store_true", help="skip the qdk fault-tolerant estimates")
+    ap.add_argument("--engine", choices=ENGINES, default="serial")
+    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--address", default=None)
     args = ap.parse_args(argv)
     sizes = (4, 8) if args.quick else (4, 8, 16, 32, 64, 128, 256)
     levels = (0, 3) if args.quick else (0, 1, 2, 3)
     shots = 200 if args.quick else args.shots
     t0 = time.perf_counter()
-    with Progress() as bar:
-        task = bar.add_task("sweep (N x oracle)", total=len(sizes) * 2)
-        rows = sweep(sizes, shots=shots, qiskit_levels=levels, ft=not args.no_ft, progress=lambda: bar.advance(task))
+    executor = make_executor(args.engine, args.workers, args.address)
+    try:
+        with Progress() as bar:
+            task = bar.add_task("sweep (N x oracle)", total=len(sizes) * 2)
+            rows = sweep(sizes, shots=shots, qiskit_levels=levels, ft=not args.no_ft, progress=lambda: bar.advance(task),
+                         out_dir=Path(args.out) / "sweeps", executor=executor)
+    finally:
+        if executor is not None:
+            executor.shutdown()
     command = "scripts/compare_sdks.py " + " ".join(argv if argv is not None else sys.argv[1:])
     files = write(rows, classical_min_times(sizes), Path(args.out), dh_rounds=durr_hoyer_rounds(sizes, 20 if args.quick else 100),
                   command=command.strip(), seconds=time.perf_counter() - t0)

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Reproduce the paper's Table I, Table III and Figure 6 (the IBM Quito experiment) from qfp's own runs.
 
-Usage: .venv/bin/python scripts/reproduce_paper.py [--quick] [--out out/]
+Each route is a sweep cell (--engine serial|process|ray, --workers, --address): the cells stream to
+OUT/sweeps/ and an interrupted run resumes.
+Usage: .venv/bin/python scripts/reproduce_paper.py [--quick] [--engine E] [--workers K] [--address A] [--out out/]
   -> OUT/report.md, OUT/route_times.png, OUT/quito.csv, OUT/quito.json, OUT/quito.png
 """
 
@@ -12,6 +14,7 @@ import argparse
 from rich.progress import Progress
 
 from qfp_app.reproduce import report
+from qfp_app.sweeps import ENGINES, make_executor
 from qfp_graph import PAPER_ROUTES
 
 
@@ -20,10 +23,19 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="one route per category")
     ap.add_argument("--out", default="out")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--engine", choices=ENGINES, default="serial")
+    ap.add_argument("--workers", type=int, default=None)
+    ap.add_argument("--address", default=None)
     args = ap.parse_args(argv)
-    with Progress() as bar:
-        task = bar.add_task("quantum Dijkstra per route", total=3 if args.quick else len(PAPER_ROUTES))
-        res = report(args.out, quick=args.quick, seed=args.seed, progress=lambda: bar.advance(task))
+    executor = make_executor(args.engine, args.workers, args.address)
+    try:
+        with Progress() as bar:
+            task = bar.add_task("quantum Dijkstra per route", total=3 if args.quick else len(PAPER_ROUTES))
+            res = report(args.out, quick=args.quick, seed=args.seed, progress=lambda: bar.advance(task),
+                         executor=executor)
+    finally:
+        if executor is not None:
+            executor.shutdown()
     print(f"wrote {res['report']}, {res['figure']}, " + ", ".join(map(str, res["quito_files"])))
     return 0
 

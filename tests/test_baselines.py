@@ -16,6 +16,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def test_quick_baselines_through_the_script(tmp_path):
     pytest.importorskip("sb3_contrib")
+    pytest.importorskip("ray.rllib")
     script = load_script("baselines")
     assert script.main(["--quick", "--out", str(tmp_path)]) == 0
     data = json.loads((tmp_path / "baselines.json").read_text())
@@ -40,6 +41,8 @@ def test_bad_policy_and_missing_model():
         bl.episode_cell("oracle", "Philadelphia - Boston", 0)
     with pytest.raises(ValueError, match="needs model="):
         bl.episode_cell("maskable-ppo", "Philadelphia - Boston", 0)
+    with pytest.raises(ValueError, match="needs rllib_model="):
+        bl.episode_cell("rllib-ppo", "Philadelphia - Boston", 0)
 
 
 def test_readme_table_is_the_committed_run_and_its_episodes_replay():

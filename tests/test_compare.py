@@ -46,9 +46,13 @@ def test_compare_sdks_quick(tmp_path):
     assert (tmp_path / "compare.csv").read_text().count("\n") == len(rows) + 1
 
 
-def test_sweep_rows_without_ft():
-    """The sweep's count rows are what the counters say for the same circuit (a quarter of N marked)."""
+def test_sweep_rows_without_ft(tmp_path):
+    """The sweep's count rows are what the counters say for the same circuit (a quarter of N marked);
+    through the sweep runner the rows are the same but for the timings."""
     rows = sweep((8,), ("marked",), shots=50, backends=("emulator",), qiskit_levels=(0,), ft=False)
+    swept = sweep((8,), ("marked",), shots=50, backends=("emulator",), qiskit_levels=(0,), ft=False, out_dir=tmp_path)
+    untimed = lambda rs: [{k: v for k, v in r.items() if not k.endswith("_s") and k != "seconds"} for r in rs]  # noqa: E731
+    assert untimed(swept) == untimed(rows) and (tmp_path / "sdk_sweep.jsonl").exists()
     assert {r["framework"] for r in rows if r["kind"] == "emit"} == {"cirq", "qiskit", "braket", "qasm3"}
     values = np.random.default_rng(0).permutation(8).astype(float)
     c = grover_round(values, 2.0, 1)

@@ -19,11 +19,12 @@ from qfp_app.readme import SECTIONS, load_results, sections
 from tests.test_readme import README
 
 
-def test_noise_tolerance_quick_sweep_is_the_same_serially_and_on_a_pool():
-    cells = nt.grid(quick=True)
-    rows = nt.sweep(cells)
+def test_noise_tolerance_quick_sweep_is_the_same_serially_and_on_a_pool(tmp_path):
+    grid = nt.grid(quick=True)
+    rows = nt.sweep(grid, tmp_path / "serial")
     with ProcessPoolExecutor(2) as pool:
-        assert nt.sweep(cells, pool) == rows
+        assert nt.sweep(grid, tmp_path / "pool", pool) == rows
+    assert rows == [nt.run_cell(c["route"], c["level"], c["seed"]) for c in grid.cells()]  # rows as the cells give
     assert all(r["regret_kg"] >= -1e-6 and (r["regret_kg"] > 1e-6 or r["optimal"]) for r in rows)
     summ = {s["level"]: s for s in nt.summarize(rows)}
     # a noisier machine needs more calls to reach each minimum; a depolarized one needs the most

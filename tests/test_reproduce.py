@@ -8,6 +8,7 @@ import numpy as np
 
 from qfp_app.quito import findings, quito_markdown
 from qfp_app.reproduce import run_routes
+from qfp_graph import PAPER_ROUTES
 from qfp_quantum import QuantumMinFinder, grover_round, minimum
 from qfp_quantum.modalities import available_profiles
 
@@ -65,3 +66,14 @@ def test_gate_totals_scale_with_rounds():
     assert run.exact and run.rounds > 0 and run.gate_counts["H"] > 0
     assert 0 < run.critical_path_s["superconducting"] <= run.serial_s["superconducting"]
     assert run.serial_s["superconducting"] < run.serial_s["neutral_atom"] < run.serial_s["trapped_ion"]
+
+
+def test_routes_through_the_sweep_runner_match_in_process_and_resume(tmp_path):
+    from dataclasses import asdict
+
+    swept = run_routes([PAPER_ROUTES[0]], out_dir=tmp_path)
+    local = run_routes([PAPER_ROUTES[0]])
+    strip = lambda r: {k: v for k, v in asdict(r).items() if k != "classical_s"}  # noqa: E731 (a timing)
+    assert [strip(r) for r in swept] == [strip(r) for r in local]
+    again = run_routes([PAPER_ROUTES[0]], out_dir=tmp_path)  # resumed: the stored cell, not a new timing
+    assert again == swept and len((tmp_path / "paper_routes.jsonl").read_text().splitlines()) == 1

@@ -143,6 +143,10 @@ def leg_fuel_kg(
     a, b = np.atleast_2d(np.asarray(start, dtype=float)), np.atleast_2d(np.asarray(end, dtype=float))
     _check("leg start positions", a, positive=False)
     _check("leg end positions", b, positive=False)
+    try:
+        a, b = np.broadcast_arrays(a, b)  # one start to many ends (or the reverse), as before
+    except ValueError:
+        raise FuelModelError(f"leg start and end positions must broadcast, got shapes {a.shape} and {b.shape}") from None
     n = a.shape[0]
     nodes = np.concatenate([a, b]).T
     return edges_fuel_kg(nodes, np.arange(n), np.arange(n, 2 * n), model, mass_kg=mass_kg, tas_ms=tas_ms,

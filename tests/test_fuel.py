@@ -122,3 +122,12 @@ def test_nan_position_and_unknown_model():
         fuel_model("boeing")
     with pytest.raises(FuelModelError, match="finite"):
         UniformWind(float("nan"), 0.0)
+
+
+def test_leg_fuel_broadcasts_one_start_to_many_ends_and_refuses_mismatches():
+    model = PaperCruiseModel()
+    start, ends = np.array([[40.0, -80.0, 35_000.0]]), np.array([[41.0, -80.0, 35_000.0], [42.0, -81.0, 36_000.0]])
+    both = leg_fuel_kg(start, ends, model)
+    assert both.shape == (2,) and all(both[i] == leg_fuel_kg(start, ends[i:i + 1], model)[0] for i in range(2))
+    with pytest.raises(FuelModelError, match="must broadcast"):
+        leg_fuel_kg(np.zeros((2, 3)), np.zeros((3, 3)), model)

@@ -186,3 +186,24 @@ def test_flightmesh_validation():
         FlightMesh(**{**ok, "layer_ptr": np.array([0, 2, 3, 4])})
     with pytest.raises(MeshError, match=r"positions must have shape \(V, 3\)"):
         FlightMesh(**{**ok, "positions": np.zeros((4, 2))})
+
+
+@settings(max_examples=15, deadline=None)
+@given(seeds=st.lists(st.integers(0, 2**31 - 1), min_size=1, max_size=5),
+       winds=st.lists(st.sampled_from(["none", "uniform", "jet"]), min_size=5, max_size=5),
+       perturbations=st.integers(0, 3))
+def test_build_meshes_equals_build_mesh_mesh_by_mesh(seeds, winds, perturbations):
+    """The batched builder (one fuel pass over every mesh's edges, chunked, with a wind field per
+    mesh) gives exactly the meshes build_mesh gives one at a time."""
+    from qfp_graph import JetStreamWind, UniformWind
+    from qfp_graph.mesh import build_meshes
+
+    route = load_route("KPHL", "KBOS", waypoints=4)
+    kinds = {"none": None, "uniform": UniformWind.from_direction(60.0, 250.0), "jet": JetStreamWind(peak_kt=110.0)}
+    fields = [kinds[w] for w in winds[:len(seeds)]]
+    batch = build_meshes(route, seeds, perturbations=perturbations, midpoints=2, winds=fields)
+    assert len(batch) == len(seeds)
+    for i, (s, w) in enumerate(zip(seeds, fields)):
+        one = build_mesh(route, seed=s, perturbations=perturbations, midpoints=2, wind=w)
+        assert np.array_equal(batch.positions[i], one.positions) and np.array_equal(batch.weights[i], one.weights)
+        assert np.array_equal(batch.mesh(i).weights, one.weights)

@@ -67,7 +67,7 @@ def _desynchronised(venv, seed: int = 0):
     return obs
 
 
-@pytest.mark.parametrize("kind", ["qfp-vector", "qfp-single", "cartpole-vector"])
+@pytest.mark.parametrize("kind", ["qfp-single", "qfp-vector", "cartpole-vector"])  # the single env first, on a quiet machine
 def test_env_steps_b1024(benchmark, kind):
     """Env-steps per second on New York - Chicago: the native vector env at B = 1024 (first frontier
     node as the action, as the single env's benchmark), the single env through gym.make, and
@@ -99,6 +99,8 @@ def test_env_steps_b1024(benchmark, kind):
 
     benchmark.extra_info.update(solver=kind, env_steps=B * BATCH_STEPS, num_envs=B)
     try:
-        benchmark.pedantic(play, rounds=10, iterations=1, warmup_rounds=2)
+        # 10 warm-up rounds (1 000 steps): past the episodes drawn ahead at reset, into the steady state
+        # where the worker draws every new mesh.
+        benchmark.pedantic(play, rounds=10, iterations=1, warmup_rounds=10)
     finally:
         venv.close()

@@ -10,6 +10,7 @@ from pathlib import Path
 GROUP = "env-steps-1024"
 #: the benchmark rows, by the ``solver`` each records
 LABELS = {"qfp-vector": "DijkstraExpansion-v0, native vector env, B = 1 024",
+          "qfp-vector-nocopy": "the same with copy=False (the env's own arrays)",
           "qfp-single": "DijkstraExpansion-v0, single env (gym.make)",
           "cartpole-vector": "CartPoleVectorEnv (Gymnasium), B = 1 024"}
 
@@ -33,7 +34,8 @@ def rows_from_benchmark(path: str | Path) -> list[dict]:
 def ratios(rows: list[dict]) -> dict[str, float]:
     rate = {r["solver"]: r["rate_per_s"] for r in rows}
     return {"vector_vs_single": rate["qfp-vector"] / rate["qfp-single"],
-            "vector_vs_cartpole_vector": rate["qfp-vector"] / rate["cartpole-vector"]}
+            "vector_vs_cartpole_vector": rate["qfp-vector"] / rate["cartpole-vector"],
+            "nocopy_vs_single": rate["qfp-vector-nocopy"] / rate["qfp-single"]}
 
 
 def markdown(data: dict) -> str:
@@ -44,6 +46,7 @@ def markdown(data: dict) -> str:
         lines.append(f"| {LABELS[row['solver']]} | {row['env_steps']:,} | {row['mean_s'] * 1e3:.1f} | "
                      f"{row['rate_per_s']:,.0f} |")
     prov = data["provenance"]
-    return ("\n".join(lines) + f"\n\nThe native vector env: **{r['vector_vs_single']:.1f}x** the single env's rate, "
-            f"{r['vector_vs_cartpole_vector']:.2f}x CartPoleVectorEnv's at the same B. Made by `{data['command']}` "
+    return ("\n".join(lines) + f"\n\nThe native vector env: **{r['vector_vs_single']:.1f}x** the single env's rate "
+            f"({r['nocopy_vs_single']:.1f}x with copy=False), {r['vector_vs_cartpole_vector']:.2f}x CartPoleVectorEnv's at "
+            f"the same B. Made by `{data['command']}` "
             f"on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), {prov['date_utc']} UTC.\n")

@@ -254,4 +254,5 @@ def test_readme_speed_table_is_the_committed_measurement():
     for row in data["rows"]:
         assert row["rate_per_s"] == pytest.approx(row["env_steps"] / row["mean_s"])
     assert env_speed.ratios(data["rows"]) == pytest.approx(data["ratios"])
-    assert next(r for r in data["rows"] if r["solver"] == "qfp-vector")["rate_per_s"] >= 1e6
+    rates = {r["solver"]: r["rate_per_s"] for r in data["rows"]}
+    assert rates["qfp-vector"] >= 1e6 and rates["qfp-vector-nocopy"] > rates["qfp-vector"]

@@ -12,7 +12,9 @@ GROUP = "env-steps-1024"
 LABELS = {"qfp-vector": "DijkstraExpansion-v0, native vector env, B = 1 024",
           "qfp-vector-nocopy": "the same with copy=False (the env's own arrays)",
           "qfp-single": "DijkstraExpansion-v0, single env (gym.make)",
-          "cartpole-vector": "CartPoleVectorEnv (Gymnasium), B = 1 024"}
+          "cartpole-vector": "CartPoleVectorEnv (Gymnasium), B = 1 024",
+          "flightpath-vector": "FlightPath-v0, native vector env, B = 1 024",
+          "flightpath-single": "FlightPath-v0, single env (gym.make)"}
 
 
 def rows_from_benchmark(path: str | Path) -> list[dict]:
@@ -35,7 +37,8 @@ def ratios(rows: list[dict]) -> dict[str, float]:
     rate = {r["solver"]: r["rate_per_s"] for r in rows}
     return {"vector_vs_single": rate["qfp-vector"] / rate["qfp-single"],
             "vector_vs_cartpole_vector": rate["qfp-vector"] / rate["cartpole-vector"],
-            "nocopy_vs_single": rate["qfp-vector-nocopy"] / rate["qfp-single"]}
+            "nocopy_vs_single": rate["qfp-vector-nocopy"] / rate["qfp-single"],
+            "flightpath_vector_vs_single": rate["flightpath-vector"] / rate["flightpath-single"]}
 
 
 def markdown(data: dict) -> str:
@@ -48,5 +51,6 @@ def markdown(data: dict) -> str:
     prov = data["provenance"]
     return ("\n".join(lines) + f"\n\nThe native vector env: **{r['vector_vs_single']:.1f}x** the single env's rate "
             f"({r['nocopy_vs_single']:.1f}x with copy=False), {r['vector_vs_cartpole_vector']:.2f}x CartPoleVectorEnv's at "
-            f"the same B. Made by `{data['command']}` "
+            f"the same B; FlightPath-v0's native vector env {r['flightpath_vector_vs_single']:.1f}x its single env's "
+            f"(a new mesh every 22 steps per sub-environment bounds it). Made by `{data['command']}` "
             f"on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), {prov['date_utc']} UTC.\n")

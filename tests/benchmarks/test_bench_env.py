@@ -67,19 +67,24 @@ def _desynchronised(venv, seed: int = 0):
     return obs
 
 
-@pytest.mark.parametrize("kind", ["qfp-single", "qfp-vector", "qfp-vector-nocopy", "cartpole-vector"])  # the single env first, on a quiet machine
+@pytest.mark.parametrize("kind", ["qfp-single", "qfp-vector", "qfp-vector-nocopy", "cartpole-vector", "flightpath-single",
+                                  "flightpath-vector"])  # the single env first, on a quiet machine
 def test_env_steps_b1024(benchmark, kind):
     """Env-steps per second on New York - Chicago: the native vector env at B = 1024 (first frontier
     node as the action, as the single env's benchmark; fresh arrays, and with copy=False), the single
     env through gym.make, and Gymnasium's CartPoleVectorEnv at the same B; rates = env_steps / mean."""
     benchmark.group = "env-steps-1024"
-    if kind == "qfp-single":
-        env = gym.make("qfp/DijkstraExpansion-v0")
+    if kind.endswith("single"):
+        env = gym.make("qfp/DijkstraExpansion-v0" if kind == "qfp-single" else "qfp/FlightPath-v0")
         benchmark.extra_info.update(solver=kind, env_steps=STEPS, num_envs=1)
         benchmark.pedantic(_play, args=(env, lambda o: int(o["action_mask"].argmax())), rounds=5, iterations=1,
                            warmup_rounds=1)
         return
-    if kind.startswith("qfp-vector"):
+    if kind == "flightpath-vector":
+        venv = gym.make_vec("qfp/FlightPath-v0", num_envs=B, vectorization_mode="vector_entry_point")
+        state = {"obs": venv.reset(seed=0)[0]}
+        choose = lambda o: np.argmax(o["action_mask"], axis=1)  # noqa: E731
+    elif kind.startswith("qfp-vector"):
         venv = gym.make_vec("qfp/DijkstraExpansion-v0", num_envs=B, vectorization_mode="vector_entry_point",
                             copy=kind == "qfp-vector")
         state = {"obs": _desynchronised(venv)}

@@ -21,7 +21,7 @@ from qfp_graph import PAPER_ROUTES
 from qfp_quantum.noise import uniform_noise
 
 from .noise_tolerance import CountingFinder
-from .records import provenance, write_csv, write_json
+from .records import made_by, provenance, write_csv, write_json
 from .sweeps import Grid, run_sweep
 
 POLICIES = ("random", "greedy", "quantum", "quantum-p2=1e-3", "quantum-p2=1e-2", "maskable-ppo", "rllib-ppo")
@@ -189,11 +189,9 @@ def markdown(data: dict) -> str:
         lines.append(f"| {s['policy']} | {s['routes']} | {s['episodes']} ({s['reached']}) | "
                      f"{s['expansions_ratio']:.2f} ± {s['expansions_ci']:.2f} | {regret} | "
                      f"{s['return']:.1f} ± {s['return_ci']:.1f} | {calls} |")
-    prov = data["provenance"]
-    return ("\n".join(lines) + f"\n\nMean ± 95 % interval over seeds {data['seeds']} per route; MaskablePPO and RLlib PPO "
-            f"(action masking, 2 env runners) trained {data['ppo_steps']} env steps each on the paper routes. Random routes: {', '.join(data['random_routes'])}. "
-            f"Made by `{data['command']}` on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
-            f"{prov['date_utc']} UTC.\n")
+    return ("\n".join(lines) + f"\n\nMean ± 95 % interval over seeds {data['seeds']} per route; MaskablePPO and RLlib "
+            f"PPO (action masking, 2 env runners) trained {data['ppo_steps']} env steps each on the paper routes. Random "
+            f"routes: {', '.join(data['random_routes'])}. {made_by(data)}\n")
 
 
 def study(out_dir, *, random_count: int = 6, seeds: int = 5, ppo_steps: int = 20_000, routes=None, executor=None,

@@ -7,6 +7,8 @@ from __future__ import annotations
 import json
 from pathlib import Path
 
+from .records import made_by
+
 GROUP = "env-steps-1024"
 #: the benchmark rows, by the ``solver`` each records
 LABELS = {"qfp-vector": "DijkstraExpansion-v0, native vector env, B = 1 024",
@@ -48,9 +50,7 @@ def markdown(data: dict) -> str:
     for row in rows:
         lines.append(f"| {LABELS[row['solver']]} | {row['env_steps']:,} | {row['mean_s'] * 1e3:.1f} | "
                      f"{row['rate_per_s']:,.0f} |")
-    prov = data["provenance"]
     return ("\n".join(lines) + f"\n\nThe native vector env: **{r['vector_vs_single']:.1f}x** the single env's rate "
             f"({r['nocopy_vs_single']:.1f}x with copy=False), {r['vector_vs_cartpole_vector']:.2f}x CartPoleVectorEnv's at "
             f"the same B; FlightPath-v0's native vector env {r['flightpath_vector_vs_single']:.1f}x its single env's "
-            f"(a new mesh every 22 steps per sub-environment bounds it). Made by `{data['command']}` "
-            f"on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), {prov['date_utc']} UTC.\n")
+            f"(a new mesh every 22 steps per sub-environment bounds it). {made_by(data)}\n")

@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from .plots import pyplot, save_figure
-from .records import provenance, write_csv, write_json
+from .records import made_by, provenance, write_csv, write_json
 
 
 def maskable_ppo_curve(route: str = "paper", *, steps: int = 20_000, seed: int = 0, window: int = 20) -> list[dict]:
@@ -63,8 +63,5 @@ def markdown(data: dict) -> str:
         a, b = sel[0], sel[-1]
         lines.append(f"| {trainer} | {b['env_steps']:,} | {a['episode_return_mean']:.1f} → {b['episode_return_mean']:.1f} "
                      f"| {a['episode_len_mean']:.1f} → {b['episode_len_mean']:.1f} |")
-    prov = data["provenance"]
     return ("\n".join(lines) + f"\n\nRoute {data['route']!r}; MaskablePPO's rows are running means over 20 episodes, "
-            f"RLlib's its own per-iteration means. Made by `{data['command']}` on {prov['machine']['cpus']} CPUs "
-            f"({prov['machine']['processor']}), {prov['date_utc']} UTC; the curves are "
-            "`results/learning_curves.png`.\n")
+            f"RLlib's its own per-iteration means; the curves are `results/learning_curves.png`. {made_by(data)}\n")

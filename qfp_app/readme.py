@@ -25,6 +25,7 @@ from . import (
     shots_iterations,
 )
 from .count_table import count_rows, markdown, qroam_markdown, qroam_rows
+from .records import made_by
 from .reproduce import run_routes, table3_markdown
 from .tables import paper_route_rows, routes_markdown
 
@@ -62,9 +63,7 @@ def load_results(name: str) -> dict:
 def _from_results(name: str, render) -> str:
     data = load_results(name)
     text = render(data["rows"], data)
-    prov = data["provenance"]
-    return text + (f"\nMade by `{data['command']}` on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
-                   f"{prov['date_utc']} UTC.\n")
+    return text + f"\n{made_by(data)}\n"
 
 
 def _shots(rows: list[dict], data: dict) -> str:

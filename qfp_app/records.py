@@ -55,3 +55,11 @@ def provenance() -> dict:
     """What a timing needs beside it: versions, machine and the date (UTC)."""
     return {"versions": versions(), "machine": machine(),
             "date_utc": datetime.datetime.now(datetime.UTC).strftime("%Y-%m-%d %H:%M")}
+
+
+def made_by(data: dict) -> str:
+    """ "Made by `COMMAND` on N CPUs (PROCESSOR), DATE UTC." of a results file with ``command`` and
+    ``provenance`` (what every generated README table ends with)."""
+    prov = data["provenance"]
+    return (f"Made by `{data['command']}` on {prov['machine']['cpus']} CPUs ({prov['machine']['processor']}), "
+            f"{prov['date_utc']} UTC.")

@@ -10,12 +10,13 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-from qfp_env import EnvConfigError, run_episode
+from qfp_env import (
+    EnvConfigError,
+    rllib,  # imports without Ray; training needs the rllib extra, which ./scripts/test installs
+    run_episode,
+)
 
 from .scripts import load_script
-
-rllib = pytest.importorskip("qfp_env.rllib")
-pytest.importorskip("ray.rllib")
 
 
 def test_observation_mapping_and_env_creator():
@@ -47,7 +48,8 @@ def test_one_iteration_with_two_env_runners_writes_learning_curves(tmp_path):
     rows = data["rows"]
     assert {r["trainer"] for r in rows} == {"maskable-ppo", "rllib-ppo"}
     rl = [r for r in rows if r["trainer"] == "rllib-ppo"]
-    assert len(rl) == 1 and rl[0]["env_steps"] >= 512 and rl[0]["episode_return_mean"] is not None
+    # one iteration of a 512-step batch: RLlib samples whole env steps on each of 2 runners x 4 sub-envs
+    assert len(rl) == 1 and 512 <= rl[0]["env_steps"] < 512 + 2 * 4 and rl[0]["episode_return_mean"] < 0
     ppo = [r for r in rows if r["trainer"] == "maskable-ppo"]
     assert ppo and all(b["env_steps"] > a["env_steps"] for a, b in zip(ppo, ppo[1:]))
     assert (tmp_path / "learning_curves.png").stat().st_size > 5_000

@@ -24,6 +24,7 @@ from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_it
 from .noise_tolerance import IDEAL, noise_for
 from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
+from .sweeps import Grid, run_sweep
 
 CONFIDENCE = 0.99
 SIZES = (16, 32, 64, 128, 256)
@@ -59,26 +60,49 @@ def round_times(n_values: int, marked: int, profile) -> np.ndarray:
                      for k in range(max_iterations(index_qubits(n_values)) + 1)])
 
 
-def study(sizes=SIZES, levels=(IDEAL, *P2), profiles=None, seed: int = 0, progress=None) -> list[dict]:
-    """One row per (N, level, profile, k)."""
+def size_cell(n_values: int, sizes, levels, profiles, seed: int = 0) -> dict:
+    """The rows of one N (a sweep cell): every (level, profile, k). The marked index of each N is drawn
+    from one rng over ``sizes`` in order, so a cell gets what a loop over the sizes would draw."""
     rng = np.random.default_rng(seed)
-    profiles = [load_profile(p) for p in (profiles or available_profiles())]
+    for n in sizes:
+        marked = int(rng.integers(n))
+        if n == n_values:
+            break
+    else:
+        raise ValueError(f"N = {n_values} is not one of the study's sizes {tuple(sizes)}")
+    profiles = [load_profile(p) for p in profiles]
+    times = {p.name: round_times(n_values, marked, p) for p in profiles}
+    k_opt = int(math.floor(math.pi / 4 * math.sqrt(2 ** index_qubits(n_values))))
     rows = []
-    for n_values in sizes:
-        marked = int(rng.integers(n_values))
-        times = {p.name: round_times(n_values, marked, p) for p in profiles}
-        k_opt = int(math.floor(math.pi / 4 * math.sqrt(2 ** index_qubits(n_values))))
-        for level in levels:
-            ps = success(n_values, level, marked)
-            for p in profiles:
-                for k, pk in enumerate(ps):
-                    s = shots_needed(float(pk))
-                    rows.append({"n_values": n_values, "level": str(level), "profile": p.name, "iterations": k,
-                                 "k_opt_ideal": k_opt, "p_success": float(pk), "shots_99": s,
-                                 "shot_s": float(times[p.name][k]), "wall_s": s * float(times[p.name][k])})
+    for level in levels:
+        level = level if level == IDEAL or not isinstance(level, str) else float(level)
+        ps = success(n_values, level, marked)
+        for p in profiles:
+            for k, pk in enumerate(ps):
+                s = shots_needed(float(pk))
+                rows.append({"n_values": n_values, "level": str(level), "profile": p.name, "iterations": k,
+                             "k_opt_ideal": k_opt, "p_success": float(pk), "shots_99": s,
+                             "shot_s": float(times[p.name][k]), "wall_s": s * float(times[p.name][k])})
+    return {"rows": rows}
+
+
+def study(sizes=SIZES, levels=(IDEAL, *P2), profiles=None, seed: int = 0, progress=None, out_dir=None,
+          executor=None) -> list[dict]:
+    """One row per (N, level, profile, k); one cell per N, through the sweep runner with ``out_dir``
+    (streamed there, resumable, on ``executor`` if given), else one after another in this process."""
+    params = {"sizes": list(sizes), "levels": [str(lv) for lv in levels],
+              "profiles": list(profiles or available_profiles()), "seed": seed}
+    if out_dir is None:
+        cells = []
+        for n in sizes:
+            cells.append(size_cell(n, **params))
             if progress:
                 progress()
-    return rows
+    else:
+        grid = Grid("shots_iterations", "qfp_app.shots_iterations:size_cell",
+                    {"n_values": list(sizes), **{k: [v] for k, v in params.items()}})
+        cells = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    return [row for cell in cells for row in cell["rows"]]
 
 
 def best(rows: list[dict]) -> list[dict]:

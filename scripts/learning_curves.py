@@ -53,8 +53,10 @@ def main(argv=None) -> int:
                                        train_batch_size=args.train_batch,
                                        minibatch_size=min(256, args.train_batch))
     command = "scripts/learning_curves.py " + " ".join(argv if argv is not None else sys.argv[1:])
+    # the checkpoint (tens of MB) stays beside the results, named relative to --out; results/rllib_ppo/ is ignored by git
+    rel = str(Path(ckpt).relative_to(Path(args.out).resolve())) if ckpt else None
     for path in lc.write(rows + rl_rows, args.out, "learning_curves", command.strip(), route=args.route,
-                         ppo_steps=args.ppo_steps, rllib_iterations=args.iterations, rllib_checkpoint=ckpt):
+                         ppo_steps=args.ppo_steps, rllib_iterations=args.iterations, rllib_checkpoint=rel):
         console.print(f"wrote {path}")
     return 0
 

@@ -51,6 +51,14 @@ def test_shots_iterations_quick_study_and_its_limits():
     assert all(r["wall_s"] <= r["wall_s_random"] for r in b)
 
 
+def test_shots_iterations_through_the_sweep_runner_draws_what_the_loop_draws(tmp_path):
+    """One cell per N, each replaying the rng's draws for the sizes before it: the same rows."""
+    kw = {"levels": (nt.IDEAL, 1e-2), "profiles": ["trapped_ion"], "seed": 3}
+    assert si.study((16, 32, 64), out_dir=tmp_path, **kw) == si.study((16, 32, 64), **kw)
+    with pytest.raises(ValueError, match="not one of the study's sizes"):
+        si.size_cell(8, [16, 32], ["ideal"], ["trapped_ion"])
+
+
 def test_bad_inputs_of_the_studies():
     with pytest.raises(ValueError, match="unknown noise kind 'thermal'"):
         ev.noise_preset(1e-3, "thermal")

@@ -75,6 +75,15 @@ def test_emulator_within_tolerance_of_aer_on_the_quick_grid(rows):
     assert max(r["tv_global_depolarizing"] for r in rows) > 2 * worst["tv"]
 
 
+@pytest.mark.parametrize("rows", ["quick"], indirect=True)
+def test_validation_through_the_sweep_runner_gives_the_same_rows(rows, tmp_path):
+    from qfp_app.emulator_validation import validate
+
+    swept = validate(quick=True, out_dir=tmp_path)
+    untimed = lambda rs: [{k: v for k, v in r.items() if not k.endswith("_s")} for r in rs]  # noqa: E731
+    assert untimed(swept) == untimed(rows) and (tmp_path / "emulator_validation.jsonl").exists()
+
+
 @pytest.fixture
 def rows(request):
     from qfp_app.emulator_validation import validate

@@ -54,7 +54,8 @@ def test_one_iteration_with_two_env_runners_writes_learning_curves(tmp_path):
     assert ppo and all(b["env_steps"] > a["env_steps"] for a, b in zip(ppo, ppo[1:]))
     assert (tmp_path / "learning_curves.png").stat().st_size > 5_000
     assert (tmp_path / "learning_curves.csv").read_text().count("\n") == len(rows) + 1
-    policy = rllib.RLlibPolicy(rllib.load_module(data["rllib_checkpoint"]))
+    assert data["rllib_checkpoint"] == "rllib_ppo"
+    policy = rllib.RLlibPolicy(rllib.load_module(str(tmp_path / data["rllib_checkpoint"])))
     env = gym.make("qfp/DijkstraExpansion-v0", route="Philadelphia - Boston", invalid_action="raise")
     out = run_episode(env, policy, seed=3)  # raises on any invalid action
     assert out["info"].get("path_kg") is not None or out["steps"] == env.unwrapped.state.max_steps

@@ -110,6 +110,8 @@ def train(route="paper", *, iterations: int = 10, address: str | None = None, ch
     ``address``: an existing Ray cluster ("auto", "ray://host:port"); default a local Ray."""
     if iterations < 1:
         raise EnvConfigError(f"iterations must be >= 1, got {iterations}")
+    if address is not None and not (address == "auto" or address.startswith("ray://") or ":" in address):
+        raise EnvConfigError(f"address must be 'auto', 'ray://host:port' or 'host:port', got {address!r}")
     ray = _rllib("ray")
     started = not ray.is_initialized()
     if started:

@@ -38,6 +38,8 @@ def test_bad_training_arguments():
         rllib.ppo_config(num_env_runners=-1)
     with pytest.raises(EnvConfigError, match="iterations"):
         rllib.train(iterations=0)
+    with pytest.raises(EnvConfigError, match="address must be"):
+        rllib.train(iterations=1, address="cluster")
 
 
 def test_one_iteration_with_two_env_runners_writes_learning_curves(tmp_path):

@@ -18,6 +18,7 @@ from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
 from .dijkstra_vector_env import MaskedMultiDiscrete
+from .errors import EnvConfigError
 from .flightpath_env import FlightPathEnv
 from .generators import make_generator
 from .vector_base import MeshVectorEnv, fresh_views
@@ -57,7 +58,10 @@ class FlightPathVectorEnv(MeshVectorEnv):
 
     def _add_topology(self, top) -> None:
         if not top.complete:
-            raise ValueError("FlightPath-v0 needs complete meshes (every layer fully connected to the next)")
+            raise EnvConfigError("FlightPath-v0 needs complete meshes (every layer fully connected to the next)")
+        if top.num_nodes > self.positions.shape[1]:
+            raise EnvConfigError(f"the generator drew a mesh of {top.num_nodes} nodes; its max_nodes is "
+                                 f"{self.positions.shape[1]}")
         n = max(top.num_layers + 1, self.top_layer_ptr.shape[1])
         pad = lambda t, k: np.pad(t, ((0, 0), (0, k - t.shape[1])))  # noqa: E731
         self.top_layer_ptr = np.concatenate([pad(self.top_layer_ptr, n), pad(top.layer_ptr[None], n)])

@@ -256,3 +256,23 @@ def test_readme_speed_table_is_the_committed_measurement():
     assert env_speed.ratios(data["rows"]) == pytest.approx(data["ratios"])
     rates = {r["solver"]: r["rate_per_s"] for r in data["rows"]}
     assert rates["qfp-vector"] >= 1e6 and rates["qfp-vector-nocopy"] > rates["qfp-vector"]
+
+
+class _Incomplete:
+    """A generator of meshes with one edge missing (FlightPath-v0 flies complete meshes only)."""
+
+    def __init__(self):
+        self.inner = qfp_env.FixedRoute("Philadelphia - Boston", perturbations=1)
+        self.max_nodes, self.max_width = self.inner.max_nodes, self.inner.max_width
+
+    def __call__(self, rng):
+        from qfp_graph import FlightMesh
+
+        m = self.inner(rng)
+        return FlightMesh(m.positions, m.layer_ptr, m.edge_src[1:], m.edge_dst[1:], m.weights[1:])
+
+
+def test_flightpath_vector_refuses_incomplete_meshes():
+    venv = FlightPathVectorEnv(2, _Incomplete())
+    with pytest.raises(EnvConfigError, match="complete meshes"):
+        venv.reset(seed=0)

@@ -84,8 +84,9 @@ def test_validation_through_the_sweep_runner_gives_the_same_rows(rows, tmp_path)
     assert untimed(swept) == untimed(rows) and (tmp_path / "emulator_validation.jsonl").exists()
 
 
-@pytest.fixture
+@pytest.fixture(scope="module")
 def rows(request):
+    """The validation grid's rows (computed once for the module's tests that read them)."""
     from qfp_app.emulator_validation import validate
 
     return validate(quick=request.param == "quick")

@@ -24,7 +24,7 @@ from qfp_quantum.noise.routing import lower_for_noise
 
 from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
-from .sweeps import Grid, run_sweep
+from .sweeps import Grid, run_cells
 
 TOLERANCE = 0.05
 #: two-qubit error p2; single-qubit error p2 / 10 and readout error p2 on every qubit
@@ -114,16 +114,9 @@ def run_case(case: dict) -> dict:
 def validate(quick: bool = False, seed: int = 0, progress=None, out_dir=None, executor=None) -> list[dict]:
     """Every case; with ``out_dir`` through the sweep runner (one cell per case, streamed there,
     resumable, on ``executor`` if given), else one after another in this process."""
-    if out_dir is not None:
-        grid = Grid("emulator_validation", "qfp_app.emulator_validation:run_case", {"case": cases(quick, seed)})
-        rows = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
-        return [{k: v for k, v in row.items() if k != "case"} for row in rows]
-    rows = []
-    for case in cases(quick, seed):
-        rows.append(run_case(case))
-        if progress is not None:
-            progress()
-    return rows
+    grid = Grid("emulator_validation", "qfp_app.emulator_validation:run_case", {"case": cases(quick, seed)})
+    rows = run_cells(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    return [{k: v for k, v in row.items() if k != "case"} for row in rows]
 
 
 def summary(rows: list[dict]) -> list[dict]:

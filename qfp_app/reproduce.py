@@ -25,7 +25,7 @@ from qfp_quantum.modalities import available_profiles, estimate, load_profile
 
 from . import quito
 from .plots import pyplot
-from .sweeps import Grid, run_sweep
+from .sweeps import Grid, run_cells
 from .tables import paper_route_rows, routes_markdown
 
 TABLE3_GATES = ("X", "H", "CX", "MEAS_Z")
@@ -96,16 +96,8 @@ def route_cell(route: str, seed: int = 0) -> dict:
 def run_routes(routes=PAPER_ROUTES, *, seed: int = 0, progress=None, out_dir=None, executor=None) -> list[RouteRun]:
     """Every route as a cell; with ``out_dir`` through the sweep runner (streamed there, resumable,
     on ``executor`` if given), else one after another in this process."""
-    names = [r.name for r in routes]
-    if out_dir is None:
-        rows = []
-        for name in names:
-            rows.append(route_cell(name, seed))
-            if progress:
-                progress()
-    else:
-        grid = Grid("paper_routes", "qfp_app.reproduce:route_cell", {"route": names, "seed": [seed]})
-        rows = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    grid = Grid("paper_routes", "qfp_app.reproduce:route_cell", {"route": [r.name for r in routes], "seed": [seed]})
+    rows = run_cells(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
     keep = {f.name for f in fields(RouteRun)}
     return [RouteRun(**{k: v for k, v in row.items() if k in keep}) for row in rows]
 

@@ -24,7 +24,7 @@ from qfp_quantum.modalities import available_profiles, estimate
 from .count_table import round_counts
 from .plots import pyplot
 from .records import provenance, write_csv, write_json
-from .sweeps import Grid, run_sweep
+from .sweeps import Grid, run_cells
 
 SWEEP_MAX_SIM_QUBITS = 20  # larger state vectors are refused by the sweep (time, not memory)
 EMIT_TARGETS = ("cirq", "qiskit", "braket", "qasm3")
@@ -101,17 +101,9 @@ def sweep(sizes=(4, 8, 16, 32, 64, 128, 256), oracles=("marked", "comparator"), 
     resumable, on ``executor`` if given), else one after another in this process."""
     params = {"sizes": list(sizes), "shots": shots, "backends": list(backends), "qiskit_levels": list(qiskit_levels),
               "ft": ft}
-    if out_dir is None:
-        cells = []
-        for n in sizes:
-            for oracle in oracles:
-                cells.append(sdk_cell(n, oracle, seed=seed, **params))
-                if progress:
-                    progress()
-    else:
-        grid = Grid("sdk_sweep", "qfp_app.sdk_sweep:sdk_cell",
-                    {"N": list(sizes), "oracle": list(oracles), **{k: [v] for k, v in params.items()}, "seed": [seed]})
-        cells = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    grid = Grid("sdk_sweep", "qfp_app.sdk_sweep:sdk_cell",
+                {"N": list(sizes), "oracle": list(oracles), **{k: [v] for k, v in params.items()}, "seed": [seed]})
+    cells = run_cells(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
     return [row for cell in cells for row in cell["rows"]]
 
 

@@ -24,7 +24,7 @@ from qfp_quantum.noise.emulator import MAX_VALIDATED_VALUES, NoisyRounds, max_it
 from .noise_tolerance import IDEAL, noise_for
 from .plots import pyplot, save_figure
 from .records import provenance, write_csv, write_json
-from .sweeps import Grid, run_sweep
+from .sweeps import Grid, run_cells
 
 CONFIDENCE = 0.99
 SIZES = (16, 32, 64, 128, 256)
@@ -92,16 +92,9 @@ def study(sizes=SIZES, levels=(IDEAL, *P2), profiles=None, seed: int = 0, progre
     (streamed there, resumable, on ``executor`` if given), else one after another in this process."""
     params = {"sizes": list(sizes), "levels": [str(lv) for lv in levels],
               "profiles": list(profiles or available_profiles()), "seed": seed}
-    if out_dir is None:
-        cells = []
-        for n in sizes:
-            cells.append(size_cell(n, **params))
-            if progress:
-                progress()
-    else:
-        grid = Grid("shots_iterations", "qfp_app.shots_iterations:size_cell",
-                    {"n_values": list(sizes), **{k: [v] for k, v in params.items()}})
-        cells = run_sweep(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
+    grid = Grid("shots_iterations", "qfp_app.shots_iterations:size_cell",
+                {"n_values": list(sizes), **{k: [v] for k, v in params.items()}})
+    cells = run_cells(grid, out_dir, executor=executor, progress=progress and (lambda *_: progress()))
     return [row for cell in cells for row in cell["rows"]]
 
 

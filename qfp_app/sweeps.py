@@ -203,6 +203,21 @@ def run_sweep(grid: Grid, out_dir, *, executor: Executor | None = None, progress
     return rows
 
 
+def run_cells(grid: Grid, out_dir=None, *, executor: Executor | None = None, progress=None) -> list[dict]:
+    """The rows of every cell of ``grid``, as :func:`run_sweep` gives them: through it (streamed to
+    ``out_dir``, resumable, on ``executor`` if given) when ``out_dir`` is given, else one cell after
+    another in this process with nothing written, an error raised as it happens. ``progress`` as
+    :func:`run_sweep`'s."""
+    if out_dir is not None:
+        return run_sweep(grid, out_dir, executor=executor, progress=progress)
+    cells, rows = grid.cells(), []
+    for c in cells:
+        rows.append(run_cell(grid.fn, c))
+        if progress:
+            progress(len(rows), 0, len(cells) - len(rows))
+    return rows
+
+
 def _params(row: dict, grid: Grid) -> dict:
     names = list(grid.axes) + (["seed"] if grid.seeds else [])
     return {n: row.get(n) for n in names}

@@ -116,3 +116,16 @@ def test_scaling_script_runs_through_the_runner(tmp_path):
     data = json.loads((tmp_path / "minfind_scaling.json").read_text())
     assert [r["N"] for r in data["rows"]] == [4, 16, 64, 256] and all(r["runs"] == 4 for r in data["rows"])
     assert len(_lines(tmp_path / "sweeps" / "minfind_scaling.jsonl")) == 16
+
+
+def test_run_cells_in_process_gives_the_sweeps_rows_and_raises_at_once(tmp_path):
+    from qfp_app.sweeps import run_cells
+
+    grid = Grid("inproc", "qfp_app.sweep_checks:slow_square", {"x": [3, 1, 2]}, seeds=2)
+    seen = []
+    local = run_cells(grid, progress=lambda done, failed, left: seen.append((done, failed, left)))
+    strip = lambda rows: [{k: v for k, v in r.items() if k != "pid"} for r in rows]  # noqa: E731
+    assert strip(local) == strip(run_sweep(grid, tmp_path)) == strip(run_cells(grid, tmp_path))
+    assert seen[-1] == (6, 0, 0) and not list(Path.cwd().glob("inproc.*"))
+    with pytest.raises(TypeError):  # in process, a failing cell raises; it is not recorded for a rerun
+        run_cells(Grid("bad", "qfp_app.sweep_checks:slow_square", {"x": ["two"]}, seeds=1))

@@ -74,6 +74,30 @@ def observation_space(capacity: int) -> spaces.Dict:
     })
 
 
+def episode_options(generator, capacity, max_steps, reward, step_reward, regret_coef):
+    """The checked (capacity, max_steps, reward) of a DijkstraExpansion-v0, single or vector: capacity
+    defaults to the generator's largest mesh and may not be below it; the reward is ``reward`` or an
+    ``ExpansionRegretReward(step_reward, regret_coef)``, not both."""
+    need = int(generator.max_nodes)
+    capacity = need if capacity is None else capacity
+    capacity = check_int(f"capacity (the largest mesh has {need} nodes)", capacity, need, error=EnvConfigError)
+    check_capacity(capacity)
+    if max_steps is not None:
+        max_steps = check_int("max_steps", max_steps, 1, error=EnvConfigError)
+    if reward is None:
+        reward = ExpansionRegretReward(step_reward, regret_coef)
+    elif (step_reward, regret_coef) != (-1.0, 100.0):
+        raise EnvConfigError("give either reward= or step_reward/regret_coef, not both")
+    return int(capacity), max_steps, reward
+
+
+def check_invalid_policy(invalid_action: str, invalid_penalty: float) -> None:
+    if invalid_action not in INVALID_POLICIES:
+        raise EnvConfigError(f"invalid_action must be one of {INVALID_POLICIES}, got {invalid_action!r}")
+    if not np.isfinite(invalid_penalty):
+        raise EnvConfigError(f"invalid_penalty must be finite, got {invalid_penalty}")
+
+
 class DijkstraExpansionEnv(gym.Env):
     """See the module docstring. Keyword arguments (all checked at construction):
 
@@ -91,27 +115,15 @@ class DijkstraExpansionEnv(gym.Env):
                  reward: RewardFn | None = None, invalid_action: str = "penalize", invalid_penalty: float = -100.0,
                  render_mode: str | None = None):
         self.generator = make_generator(route, perturbations=perturbations, wind=wind)
-        need = int(self.generator.max_nodes)
-        if capacity is None:
-            capacity = need
-        capacity = check_int(f"capacity (the largest mesh has {need} nodes)", capacity, need, error=EnvConfigError)
-        check_capacity(capacity)
-        if invalid_action not in INVALID_POLICIES:
-            raise EnvConfigError(f"invalid_action must be one of {INVALID_POLICIES}, got {invalid_action!r}")
+        capacity, max_steps, reward = episode_options(self.generator, capacity, max_steps, reward, step_reward,
+                                                      regret_coef)
+        check_invalid_policy(invalid_action, invalid_penalty)
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise EnvConfigError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
-        if max_steps is not None:
-            max_steps = check_int("max_steps", max_steps, 1, error=EnvConfigError)
-        if not np.isfinite(invalid_penalty):
-            raise EnvConfigError(f"invalid_penalty must be finite, got {invalid_penalty}")
-        if reward is None:
-            reward = ExpansionRegretReward(step_reward, regret_coef)
-        elif (step_reward, regret_coef) != (-1.0, 100.0):
-            raise EnvConfigError("give either reward= or step_reward/regret_coef, not both")
         if not callable(reward):
             raise EnvConfigError(f"reward must be callable as reward(state, action, terminated), got {reward!r}")
         self.reward_fn = reward
-        self.capacity = int(capacity)
+        self.capacity = capacity
         self.max_steps_arg = max_steps
         self.invalid_action, self.invalid_penalty = invalid_action, float(invalid_penalty)
         self.render_mode = render_mode

@@ -30,12 +30,9 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from qfp_graph.limits import check_int
-
-from .dijkstra_env import observation_space
+from .dijkstra_env import episode_options, observation_space
 from .errors import EnvConfigError
 from .generators import make_generator
-from .limits import check_capacity
 from .reward import ExpansionRegretReward
 from .vector_base import MeshVectorEnv, fresh_views
 from .vector_kernel import dijkstra_step, start_episodes
@@ -71,20 +68,11 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP, copy: bool = True,
                  background: bool | None = None, mp_context: str | None = None, render_mode: str | None = None):
         generator = make_generator(route, perturbations=perturbations, wind=wind)
-        need = int(generator.max_nodes)
-        capacity = need if capacity is None else capacity
-        capacity = check_int(f"capacity (the largest mesh has {need} nodes)", capacity, need, error=EnvConfigError)
-        check_capacity(capacity)
-        if max_steps is not None:
-            max_steps = check_int("max_steps", max_steps, 1, error=EnvConfigError)
-        if reward is None:
-            reward = ExpansionRegretReward(step_reward, regret_coef)
-        elif (step_reward, regret_coef) != (-1.0, 100.0):
-            raise EnvConfigError("give either reward= or step_reward/regret_coef, not both")
+        capacity, max_steps, reward = episode_options(generator, capacity, max_steps, reward, step_reward, regret_coef)
         if type(reward) is not ExpansionRegretReward:
             raise EnvConfigError(f"the vector env computes ExpansionRegretReward in its kernel; got {reward!r}: for "
                                  "another reward use gym.make_vec(..., vectorization_mode='sync')")
-        self.reward_fn, self.capacity, self.max_steps_arg = reward, int(capacity), max_steps
+        self.reward_fn, self.capacity, self.max_steps_arg = reward, capacity, max_steps
         self._setup(num_envs, generator, autoreset_mode=autoreset_mode, copy=copy, background=background,
                     mp_context=mp_context, invalid_action=invalid_action, invalid_penalty=invalid_penalty,
                     render_mode=render_mode, single_id="qfp/DijkstraExpansion-v0")
@@ -101,7 +89,6 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
         self.node_mask = np.zeros((b, c), dtype=np.int8)
         self.position = np.zeros((b, c, 3), dtype=np.float32)
         self.layer = np.full((b, c), -1, dtype=np.int32)
-        self.w = np.zeros((b, 0))
         self.top_indptr = np.zeros((0, c + 1), dtype=np.int64)
         self.top_dst = np.zeros((0, 0), dtype=np.int64)
         for name in ("steps", "reopened", "max_steps", "num_nodes", "target", "optimum_expansions", "path_len"):
@@ -117,9 +104,7 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
         v, e = top.num_nodes, top.num_edges
         if v > self.capacity:
             raise EnvConfigError(f"the generator drew a mesh of {v} nodes; capacity is {self.capacity}")
-        width = max(e, self.w.shape[1])
-        if width > self.w.shape[1]:
-            self.w = np.pad(self.w, ((0, 0), (0, width - self.w.shape[1])))
+        width = self.w.shape[1]
         indptr = np.full((1, self.capacity + 1), top.indptr[-1], dtype=np.int64)
         indptr[0, :v + 1] = top.indptr
         dst = np.zeros((1, width), dtype=np.int64)

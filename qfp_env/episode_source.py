@@ -44,6 +44,11 @@ class EpisodeGroup:
                             self.optimum_kg[j], self.optimum_expansions[j])
 
 
+def topology_key(top: FlightMesh) -> tuple[bytes, bytes, bytes]:
+    """A mesh shape's identity by content (layers and edges), for tables keyed by shape."""
+    return top.layer_ptr.tobytes(), top.edge_src.tobytes(), top.edge_dst.tobytes()
+
+
 def draw_groups(generator, envs, rngs) -> list[EpisodeGroup]:
     """The next episode of each sub-environment in ``envs`` from its rng (``rngs``, in order)."""
     envs = np.asarray(envs, dtype=np.int64)
@@ -120,7 +125,7 @@ def _serve(conn, generator, shape, shm_name) -> None:
                     slots.positions[g.envs, :v] = g.positions
                     slots.weights[g.envs, :e] = g.weights
                     slots.stats[g.envs] = np.stack([g.scale_kg, g.optimum_kg, g.optimum_expansions], axis=1)
-                    content = (top.layer_ptr.tobytes(), top.edge_src.tobytes(), top.edge_dst.tobytes())
+                    content = topology_key(top)
                     new = content not in keys
                     key = keys.setdefault(content, len(keys))
                     groups.append((key, top if new else None, g.envs))

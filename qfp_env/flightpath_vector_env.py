@@ -45,7 +45,6 @@ class FlightPathVectorEnv(MeshVectorEnv):
         self.action_space = MaskedMultiDiscrete(b, self.width)
         c = int(generator.max_nodes)
         self.positions = np.zeros((b, c, 3))
-        self.w = np.zeros((b, 0))
         self.top_layer_ptr = np.zeros((0, 0), dtype=np.int64)
         self.top_edge_ptr = np.zeros((0, 0), dtype=np.int64)
         self.top_layers = np.zeros(0, dtype=np.int64)
@@ -67,8 +66,6 @@ class FlightPathVectorEnv(MeshVectorEnv):
         self.top_layer_ptr = np.concatenate([pad(self.top_layer_ptr, n), pad(top.layer_ptr[None], n)])
         self.top_edge_ptr = np.concatenate([pad(self.top_edge_ptr, n), pad(top.edge_layer_ptr[None], n)])
         self.top_layers = np.append(self.top_layers, top.num_layers)
-        if top.num_edges > self.w.shape[1]:
-            self.w = np.pad(self.w, ((0, 0), (0, top.num_edges - self.w.shape[1])))
 
     def _start(self, group, tid) -> None:
         envs, v, e = group.envs, group.topology.num_nodes, group.topology.num_edges

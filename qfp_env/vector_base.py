@@ -14,8 +14,8 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 
 from qfp_graph.limits import check_int
 
-from .dijkstra_env import INVALID_POLICIES
-from .episode_source import BackgroundEpisodeSource, EpisodeSource
+from .dijkstra_env import check_invalid_policy
+from .episode_source import BackgroundEpisodeSource, EpisodeSource, topology_key
 from .errors import EnvConfigError, InvalidActionError
 
 #: Autoreset modes by Gymnasium's value ("NextStep") and by name ("next_step").
@@ -51,10 +51,7 @@ class MeshVectorEnv(VectorEnv):
         mode = autoreset_mode.value if isinstance(autoreset_mode, AutoresetMode) else autoreset_mode
         if not isinstance(mode, str) or mode not in AUTORESET_MODES:
             raise EnvConfigError(f"autoreset_mode must be one of {sorted(AUTORESET_MODES)}, got {autoreset_mode!r}")
-        if invalid_action not in INVALID_POLICIES:
-            raise EnvConfigError(f"invalid_action must be one of {INVALID_POLICIES}, got {invalid_action!r}")
-        if not np.isfinite(invalid_penalty):
-            raise EnvConfigError(f"invalid_penalty must be finite, got {invalid_penalty}")
+        check_invalid_policy(invalid_action, invalid_penalty)
         if render_mode is not None:
             raise EnvConfigError(f"the vector env does not render (got render_mode={render_mode!r}); render one "
                                  f"episode with gym.make({single_id!r}, render_mode=...)")
@@ -69,6 +66,7 @@ class MeshVectorEnv(VectorEnv):
         self._seeded = False
         self._topologies: dict[tuple[bytes, bytes, bytes], int] = {}
         self.top_id = np.zeros(b, dtype=np.int64)
+        self.w = np.zeros((b, 0))  # (B, E) kg: each sub-environment's edge weights, as wide as the widest shape
         sized = hasattr(generator, "max_edges")
         if background is None:
             background = b >= BACKGROUND_MIN_ENVS and sized
@@ -80,7 +78,8 @@ class MeshVectorEnv(VectorEnv):
 
     # ------------------------------------------------------------------ subclass hooks
     def _add_topology(self, top) -> None:
-        """Append ``top``'s rows to the subclass's shape tables (its id is ``len(self._topologies)``)."""
+        """Append ``top``'s rows to the subclass's shape tables (its id is ``len(self._topologies)``;
+        ``self.w`` is already as wide as its edges)."""
         raise NotImplementedError
 
     def _start(self, group, tid: int) -> None:
@@ -112,12 +111,14 @@ class MeshVectorEnv(VectorEnv):
 
     def _topology_id(self, top) -> int:
         """Row of ``top`` in the shape tables: the sub-environments of one mesh shape share its arrays."""
-        key = (top.layer_ptr.tobytes(), top.edge_src.tobytes(), top.edge_dst.tobytes())
+        key = topology_key(top)
         tid = self._topologies.get(key)
         if tid is None:
             if len(self._topologies) >= MAX_TOPOLOGIES:
                 raise EnvConfigError(f"the generator drew more than {MAX_TOPOLOGIES} mesh shapes; the vector env "
                                      "keeps one table row per shape")
+            if top.num_edges > self.w.shape[1]:
+                self.w = np.pad(self.w, ((0, 0), (0, top.num_edges - self.w.shape[1])))
             self._add_topology(top)
             tid = self._topologies[key] = len(self._topologies)
         return tid

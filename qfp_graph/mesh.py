@@ -272,7 +272,7 @@ def build_mesh(
 class MeshBatch:
     """k meshes of one route and topology, as stacked arrays (no per-mesh objects).
 
-    topology: the shared FlightMesh (its positions and weights are zeros); positions (k, V, 3)
+    topology: the shared FlightMesh (only its structure is read: layers, edges); positions (k, V, 3)
     lat_deg, lon_deg, alt_ft; weights (k, E) kg. ``mesh(i)`` is mesh i as a FlightMesh.
     """
 

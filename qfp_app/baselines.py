@@ -97,15 +97,9 @@ def _load_model(path: str):
 
 def train_ppo(path, *, steps: int = 20_000, seed: int = 0) -> Path:
     """MaskablePPO trained ``steps`` env steps on the nine paper routes (route="paper"), saved at ``path``."""
-    import torch
-    from sb3_contrib import MaskablePPO
-    from sb3_contrib.common.wrappers import ActionMasker
+    from qfp_env.train import make_masked_env, maskable_ppo
 
-    torch.manual_seed(seed)
-    torch.set_num_threads(1)
-    env = ActionMasker(gym.make("qfp/DijkstraExpansion-v0", route="paper"), lambda e: e.unwrapped.action_masks())
-    env.reset(seed=seed)
-    model = MaskablePPO("MultiInputPolicy", env, n_steps=256, batch_size=64, seed=seed, verbose=0, device="cpu")
+    model = maskable_ppo(make_masked_env("paper", seed), seed)
     model.learn(total_timesteps=steps)
     out = Path(path)
     out.parent.mkdir(parents=True, exist_ok=True)

@@ -18,11 +18,21 @@ def _sb3(module: str):
         raise ImportError(f"MaskablePPO training needs {module}, which is not installed: pip install 'qfp[rl]'") from None
 
 
-def _make_env(route: str, seed: int):
+def make_masked_env(route: str, seed: int):
+    """DijkstraExpansion-v0 on ``route``, reset with ``seed``, with sb3-contrib's ActionMasker."""
     ActionMasker = _sb3("sb3_contrib.common.wrappers").ActionMasker
     env = gym.make("qfp/DijkstraExpansion-v0", route=route)
     env.reset(seed=seed)
     return ActionMasker(env, lambda e: e.unwrapped.action_masks())
+
+
+def maskable_ppo(env, seed: int, n_steps: int = 256):
+    """A seeded MaskablePPO on ``env`` (CPU, one torch thread; batches of 64), the one every trainer here uses."""
+    torch = _sb3("torch")
+    MaskablePPO = _sb3("sb3_contrib").MaskablePPO
+    torch.manual_seed(seed)
+    torch.set_num_threads(1)
+    return MaskablePPO("MultiInputPolicy", env, n_steps=n_steps, batch_size=64, seed=seed, verbose=0, device="cpu")
 
 
 def evaluate(model, env, episodes: int = 5, seed: int = 1000) -> dict:
@@ -50,17 +60,10 @@ def train(route: str = "Philadelphia - Boston", steps: int = 2048, seed: int = 0
     """Train MaskablePPO for ``steps`` environment steps; returns evaluation before and after."""
     if steps < 1 or episodes < 1:
         raise EnvConfigError(f"steps and episodes must be >= 1, got {steps}, {episodes}")
-    torch = _sb3("torch")
-    MaskablePPO = _sb3("sb3_contrib").MaskablePPO
-
-    torch.manual_seed(seed)
-    torch.set_num_threads(1)
-    env = _make_env(route, seed)
-    model = MaskablePPO("MultiInputPolicy", env, n_steps=n_steps, batch_size=64, seed=seed, verbose=0,
-                        device="cpu")
-    before = evaluate(model, _make_env(route, seed + 1), episodes)
+    model = maskable_ppo(make_masked_env(route, seed), seed, n_steps)
+    before = evaluate(model, make_masked_env(route, seed + 1), episodes)
     model.learn(total_timesteps=steps)
-    after = evaluate(model, _make_env(route, seed + 1), episodes)
+    after = evaluate(model, make_masked_env(route, seed + 1), episodes)
     return {"route": route, "steps": steps, "before": before, "after": after}
 
 
@@ -69,15 +72,6 @@ def train_with_monitor(route: str = "paper", *, steps: int = 20_000, seed: int =
     played (SB3's Monitor), for a learning curve."""
     if steps < 1:
         raise EnvConfigError(f"steps must be >= 1, got {steps}")
-    torch = _sb3("torch")
-    MaskablePPO = _sb3("sb3_contrib").MaskablePPO
-    Monitor = _sb3("stable_baselines3.common.monitor").Monitor
-    ActionMasker = _sb3("sb3_contrib.common.wrappers").ActionMasker
-
-    torch.manual_seed(seed)
-    torch.set_num_threads(1)
-    env = Monitor(ActionMasker(gym.make("qfp/DijkstraExpansion-v0", route=route), lambda e: e.unwrapped.action_masks()))
-    env.reset(seed=seed)
-    model = MaskablePPO("MultiInputPolicy", env, n_steps=n_steps, batch_size=64, seed=seed, verbose=0, device="cpu")
-    model.learn(total_timesteps=steps)
+    env = _sb3("stable_baselines3.common.monitor").Monitor(make_masked_env(route, seed))
+    maskable_ppo(env, seed, n_steps).learn(total_timesteps=steps)
     return np.array(env.get_episode_rewards()), np.array(env.get_episode_lengths())

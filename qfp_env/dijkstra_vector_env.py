@@ -34,24 +34,8 @@ from .dijkstra_env import episode_options, observation_space
 from .errors import EnvConfigError
 from .generators import make_generator
 from .reward import ExpansionRegretReward
-from .vector_base import MeshVectorEnv, fresh_views
+from .vector_base import MaskedMultiDiscrete, MeshVectorEnv, fresh_views
 from .vector_kernel import dijkstra_step, start_episodes
-
-
-class MaskedMultiDiscrete(spaces.MultiDiscrete):
-    """The batched action space: ``sample()`` without a mask draws a valid action for every
-    sub-environment from the environment's current masks (as :class:`MaskedDiscrete` does)."""
-
-    def __init__(self, num_envs: int, n: int, seed=None):
-        super().__init__(np.full(num_envs, n, dtype=np.int64), seed=seed)
-        self.current_mask: np.ndarray | None = None
-
-    def sample(self, mask=None, probability=None):
-        if mask is not None or probability is not None or self.current_mask is None:
-            return super().sample(mask=mask, probability=probability)
-        m = self.current_mask.astype(bool)
-        keys = np.where(m, self.np_random.random(m.shape), -1.0)
-        return np.where(m.any(axis=1), keys.argmax(axis=1), 0).astype(self.dtype)
 
 
 class DijkstraExpansionVectorEnv(MeshVectorEnv):

@@ -39,10 +39,6 @@ class EpisodeGroup:
     optimum_kg: np.ndarray
     optimum_expansions: np.ndarray
 
-    def subset(self, j) -> EpisodeGroup:
-        return EpisodeGroup(self.envs[j], self.topology, self.positions[j], self.weights[j], self.scale_kg[j],
-                            self.optimum_kg[j], self.optimum_expansions[j])
-
 
 def topology_key(top: FlightMesh) -> tuple[bytes, bytes, bytes]:
     """A mesh shape's identity by content (layers and edges), for tables keyed by shape."""

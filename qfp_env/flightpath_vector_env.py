@@ -17,11 +17,10 @@ from gymnasium import spaces
 from gymnasium.vector import AutoresetMode
 from gymnasium.vector.utils import batch_space
 
-from .dijkstra_vector_env import MaskedMultiDiscrete
 from .errors import EnvConfigError
 from .flightpath_env import FlightPathEnv
 from .generators import make_generator
-from .vector_base import MeshVectorEnv, fresh_views
+from .vector_base import MaskedMultiDiscrete, MeshVectorEnv, fresh_views
 from .vector_kernel import flightpath_observe, flightpath_step
 
 

@@ -9,6 +9,7 @@ and what is observed (``_observe``); ``step`` here orchestrates them.
 from __future__ import annotations
 
 import numpy as np
+from gymnasium import spaces
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 
@@ -37,6 +38,22 @@ def fresh_views(shapes: list[tuple[str, tuple, type]]) -> dict[str, np.ndarray]:
         out[name] = buf[offset:offset + n].view(dtype).reshape(shape)
         offset += n
     return out
+
+
+class MaskedMultiDiscrete(spaces.MultiDiscrete):
+    """The batched action space: ``sample()`` without a mask draws a valid action for every
+    sub-environment from the environment's current masks (as :class:`MaskedDiscrete` does)."""
+
+    def __init__(self, num_envs: int, n: int, seed=None):
+        super().__init__(np.full(num_envs, n, dtype=np.int64), seed=seed)
+        self.current_mask: np.ndarray | None = None
+
+    def sample(self, mask=None, probability=None):
+        if mask is not None or probability is not None or self.current_mask is None:
+            return super().sample(mask=mask, probability=probability)
+        m = self.current_mask.astype(bool)
+        keys = np.where(m, self.np_random.random(m.shape), -1.0)
+        return np.where(m.any(axis=1), keys.argmax(axis=1), 0).astype(self.dtype)
 
 
 class MeshVectorEnv(VectorEnv):

@@ -19,6 +19,7 @@ import json
 import os
 from collections.abc import Callable
 from concurrent.futures import Executor, Future, ProcessPoolExecutor, as_completed
+from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -109,6 +110,25 @@ class RayExecutor(Executor):
     def shutdown(self, wait: bool = True, *, cancel_futures: bool = False) -> None:
         if self._started and self._ray.is_initialized():
             self._ray.shutdown()
+
+
+def add_engine_arguments(parser) -> None:
+    """A study script's --engine, --workers and --address (what :func:`engine_from` reads)."""
+    parser.add_argument("--engine", choices=ENGINES, default="serial")
+    parser.add_argument("--workers", type=int, default=None)
+    parser.add_argument("--address", default=None, help="Ray cluster: auto or ray://host:port")
+
+
+@contextmanager
+def engine_from(args):
+    """The executor that a script's parsed --engine/--workers/--address name (None: serial), shut
+    down when the block ends."""
+    executor = make_executor(args.engine, args.workers, args.address)
+    try:
+        yield executor
+    finally:
+        if executor is not None:
+            executor.shutdown()
 
 
 def make_executor(engine: str = "serial", workers: int | None = None, address: str | None = None) -> Executor | None:

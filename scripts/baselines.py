@@ -19,7 +19,7 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app import baselines as bl
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 
 
 def main(argv=None) -> int:
@@ -27,25 +27,18 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--seeds", type=int, default=5)
     ap.add_argument("--ppo-steps", type=int, default=20_000)
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
     if args.seeds < 2 or args.ppo_steps < 1:
         ap.error("--seeds must be >= 2 and --ppo-steps >= 1")
     kw = ({"routes": ["Philadelphia - Boston", "New York - Chicago"], "random_count": 2, "seeds": 2, "ppo_steps": 512}
           if args.quick else {"seeds": args.seeds, "ppo_steps": args.ppo_steps})
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("episodes", total=None)
-            result = bl.study(args.out, executor=executor,
-                              progress=lambda done, failed, left: bar.update(task, completed=done, total=done + left),
-                              **kw)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("episodes", total=None)
+        result = bl.study(args.out, executor=executor,
+                          progress=lambda done, failed, left: bar.update(task, completed=done, total=done + left),
+                          **kw)
     command = "scripts/baselines.py" + (" --quick" if args.quick else f" --seeds {args.seeds} --ppo-steps {args.ppo_steps}")
     for path in bl.write(result, args.out, command):
         print(f"wrote {path}")

@@ -18,7 +18,7 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app.sdk_sweep import classical_min_times, durr_hoyer_rounds, sweep, write
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 
 
 def main(argv=None) -> int:
@@ -27,23 +27,16 @@ def main(argv=None) -> int:
     ap.add_argument("--out", default="out")
     ap.add_argument("--shots", type=int, default=1000)
     ap.add_argument("--no-ft", action="store_true", help="skip the qdk fault-tolerant estimates")
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     args = ap.parse_args(argv)
     sizes = (4, 8) if args.quick else (4, 8, 16, 32, 64, 128, 256)
     levels = (0, 3) if args.quick else (0, 1, 2, 3)
     shots = 200 if args.quick else args.shots
     t0 = time.perf_counter()
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("sweep (N x oracle)", total=len(sizes) * 2)
-            rows = sweep(sizes, shots=shots, qiskit_levels=levels, ft=not args.no_ft, progress=lambda: bar.advance(task),
-                         out_dir=Path(args.out) / "sweeps", executor=executor)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("sweep (N x oracle)", total=len(sizes) * 2)
+        rows = sweep(sizes, shots=shots, qiskit_levels=levels, ft=not args.no_ft, progress=lambda: bar.advance(task),
+                     out_dir=Path(args.out) / "sweeps", executor=executor)
     command = "scripts/compare_sdks.py " + " ".join(argv if argv is not None else sys.argv[1:])
     files = write(rows, classical_min_times(sizes), Path(args.out), dh_rounds=durr_hoyer_rounds(sizes, 20 if args.quick else 100),
                   command=command.strip(), seconds=time.perf_counter() - t0)

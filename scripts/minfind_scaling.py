@@ -17,31 +17,24 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app.scaling import fit, summarize_cells, write
-from qfp_app.sweeps import ENGINES, Grid, make_executor, run_sweep
+from qfp_app.sweeps import Grid, add_engine_arguments, engine_from, run_sweep
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true", help="N = 4 ... 256, 50 runs")
     ap.add_argument("--runs", type=int, default=None, help="runs per N (default 200, --quick 50)")
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None, help="Ray cluster: auto or ray://host:port")
+    add_engine_arguments(ap)
     ap.add_argument("--out", default="out")
     args = ap.parse_args(argv)
     sizes = (4, 16, 64, 256) if args.quick else (4, 16, 64, 256, 1024, 4096)
     runs = args.runs or (50 if args.quick else 200)
     grid = Grid("minfind_scaling", "qfp_app.scaling:calls_cell", {"N": list(sizes)}, seeds=runs)
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("Dürr-Høyer runs", total=len(grid.cells()))
-            cells = run_sweep(grid, Path(args.out) / "sweeps", executor=executor,
-                              progress=lambda done, failed, left: bar.update(task, completed=done,
-                                                                             description=f"runs ({failed} failed)"))
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("Dürr-Høyer runs", total=len(grid.cells()))
+        cells = run_sweep(grid, Path(args.out) / "sweeps", executor=executor,
+                          progress=lambda done, failed, left: bar.update(task, completed=done,
+                                                                         description=f"runs ({failed} failed)"))
     rows = summarize_cells(cells)
     for r in rows:
         print(f"N={r['N']:5d}  calls to min {r['mean_calls_to_min']:8.1f}  budget {r['budget']:5d}  "

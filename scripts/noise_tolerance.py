@@ -16,7 +16,7 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app import noise_tolerance as nt
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 from qfp_quantum.modalities import available_profiles, load_profile
 
 
@@ -29,23 +29,16 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--seeds", type=int, default=20, help="runs per (route, error rate)")
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     ap.add_argument("--out", type=Path, default=Path("results"))
     args = ap.parse_args(argv)
     if args.seeds < 2:
         ap.error("--seeds must be >= 2")
     grid = nt.grid(args.quick, args.seeds)
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("quantum Dijkstra runs", total=len(grid.cells()))
-            rows = nt.sweep(grid, args.out / "sweeps", executor,
-                            progress=lambda done, failed, left: bar.update(task, completed=done))
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("quantum Dijkstra runs", total=len(grid.cells()))
+        rows = nt.sweep(grid, args.out / "sweeps", executor,
+                        progress=lambda done, failed, left: bar.update(task, completed=done))
     command = "scripts/noise_tolerance.py" + (" --quick" if args.quick else f" --seeds {args.seeds}")
     for path in nt.write(rows, args.out, command, published()):
         print(f"wrote {path}")

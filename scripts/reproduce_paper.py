@@ -14,7 +14,7 @@ import argparse
 from rich.progress import Progress
 
 from qfp_app.reproduce import report
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 from qfp_graph import PAPER_ROUTES
 
 
@@ -23,19 +23,12 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="one route per category")
     ap.add_argument("--out", default="out")
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     args = ap.parse_args(argv)
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("quantum Dijkstra per route", total=3 if args.quick else len(PAPER_ROUTES))
-            res = report(args.out, quick=args.quick, seed=args.seed, progress=lambda: bar.advance(task),
-                         executor=executor)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("quantum Dijkstra per route", total=3 if args.quick else len(PAPER_ROUTES))
+        res = report(args.out, quick=args.quick, seed=args.seed, progress=lambda: bar.advance(task),
+                     executor=executor)
     print(f"wrote {res['report']}, {res['figure']}, " + ", ".join(map(str, res["quito_files"])))
     return 0
 

@@ -20,27 +20,20 @@ from rich.progress import Progress
 
 from qfp_app import shots_iterations as si
 from qfp_app.noise_tolerance import IDEAL
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--quick", action="store_true")
     ap.add_argument("--out", type=Path, default=Path("results"))
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     args = ap.parse_args(argv)
     sizes, levels = ((16,), (IDEAL, 1e-3)) if args.quick else (si.SIZES, (IDEAL, *si.P2))
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("noisy rounds per N", total=len(sizes))
-            rows = si.study(sizes, levels, progress=lambda: bar.advance(task), out_dir=args.out / "sweeps",
-                            executor=executor)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("noisy rounds per N", total=len(sizes))
+        rows = si.study(sizes, levels, progress=lambda: bar.advance(task), out_dir=args.out / "sweeps",
+                        executor=executor)
     command = "scripts/shots_iterations.py" + (" --quick" if args.quick else "")
     for path in si.write(rows, args.out, command):
         print(f"wrote {path}")

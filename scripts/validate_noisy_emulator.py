@@ -16,7 +16,7 @@ from pathlib import Path
 from rich.progress import Progress
 
 from qfp_app import emulator_validation as ev
-from qfp_app.sweeps import ENGINES, make_executor
+from qfp_app.sweeps import add_engine_arguments, engine_from
 
 
 def main(argv=None) -> int:
@@ -24,20 +24,13 @@ def main(argv=None) -> int:
     ap.add_argument("--quick", action="store_true", help="the small grid the tests run")
     ap.add_argument("--out", type=Path, default=Path("results"))
     ap.add_argument("--seed", type=int, default=0)
-    ap.add_argument("--engine", choices=ENGINES, default="serial")
-    ap.add_argument("--workers", type=int, default=None)
-    ap.add_argument("--address", default=None)
+    add_engine_arguments(ap)
     args = ap.parse_args(argv)
     grid = ev.cases(args.quick, args.seed)
-    executor = make_executor(args.engine, args.workers, args.address)
-    try:
-        with Progress() as bar:
-            task = bar.add_task("Aer density matrix vs emulator", total=len(grid))
-            rows = ev.validate(args.quick, args.seed, progress=lambda: bar.advance(task), out_dir=args.out / "sweeps",
-                               executor=executor)
-    finally:
-        if executor is not None:
-            executor.shutdown()
+    with engine_from(args) as executor, Progress() as bar:
+        task = bar.add_task("Aer density matrix vs emulator", total=len(grid))
+        rows = ev.validate(args.quick, args.seed, progress=lambda: bar.advance(task), out_dir=args.out / "sweeps",
+                           executor=executor)
     command = "scripts/validate_noisy_emulator.py" + (" --quick" if args.quick else "")
     for path in ev.write(rows, args.out, command):
         print(f"wrote {path}")

@@ -129,3 +129,21 @@ def test_run_cells_in_process_gives_the_sweeps_rows_and_raises_at_once(tmp_path)
     assert seen[-1] == (6, 0, 0) and not list(Path.cwd().glob("inproc.*"))
     with pytest.raises(TypeError):  # in process, a failing cell raises; it is not recorded for a rerun
         run_cells(Grid("bad", "qfp_app.sweep_checks:slow_square", {"x": ["two"]}, seeds=1))
+
+
+def test_engine_arguments_and_their_executor_is_shut_down():
+    import argparse
+
+    from qfp_app.sweeps import add_engine_arguments, engine_from
+
+    ap = argparse.ArgumentParser()
+    add_engine_arguments(ap)
+    with engine_from(ap.parse_args([])) as serial:
+        assert serial is None
+    with engine_from(ap.parse_args(["--engine", "process", "--workers", "1"])) as pool:
+        assert pool.submit(abs, -3).result() == 3
+    with pytest.raises(RuntimeError, match="shutdown"):
+        pool.submit(abs, -1)
+    with pytest.raises(SweepError, match="address is for engine 'ray'"):
+        with engine_from(ap.parse_args(["--engine", "process", "--address", "auto"])):
+            pass

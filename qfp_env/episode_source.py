@@ -24,6 +24,9 @@ from .errors import EnvConfigError
 from .generators import draw_meshes
 from .state import episode_stats
 
+#: Sub-environments whose next episodes the worker draws in one request (one numpy pass).
+DRAW_CHUNK = 32
+
 
 @dataclass(frozen=True, eq=False)
 class EpisodeGroup:
@@ -139,7 +142,7 @@ class BackgroundEpisodeSource:
     (``multiprocessing`` context ``mp_context``, default the platform's, as AsyncVectorEnv) into
     shared memory. The generator needs ``max_nodes`` and ``max_edges``."""
 
-    def __init__(self, generator, num_envs: int, *, chunk: int = 32, mp_context: str | None = None):
+    def __init__(self, generator, num_envs: int, *, chunk: int = DRAW_CHUNK, mp_context: str | None = None):
         self.chunk = int(chunk)
         self._slots = _Slots(num_envs, int(generator.max_nodes), int(generator.max_edges))
         ctx = mp.get_context(mp_context)

@@ -8,6 +8,8 @@ and what is observed (``_observe``); ``step`` here orchestrates them.
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 from gymnasium import spaces
 from gymnasium.utils import seeding
@@ -31,7 +33,7 @@ def fresh_views(shapes: list[tuple[str, tuple, type]]) -> dict[str, np.ndarray]:
     """New arrays of the given shapes and dtypes laid one after another in one buffer: one
     allocation per step, which the allocator reuses, instead of one per array (each of which
     would fault its pages in anew)."""
-    sizes = [int(np.prod(shape)) * np.dtype(dtype).itemsize for _, shape, dtype in shapes]
+    sizes = [math.prod(shape) * np.dtype(dtype).itemsize for _, shape, dtype in shapes]  # not np.prod: 7 us a call
     buf = np.empty(sum(sizes), dtype=np.uint8)
     out, offset = {}, 0
     for (name, shape, dtype), n in zip(shapes, sizes):

@@ -241,8 +241,9 @@ def test_worker_errors_and_a_dead_worker_are_reported():
 
 
 def test_readme_speed_table_is_the_committed_measurement():
-    """The README's table is rendered from results/env_speed.json, whose rates are its own
-    env-steps over mean times; and the measured ratios are the ones the issue asked for."""
+    """The README's table is rendered from results/env_speed.json: every run's rates are its own
+    env-steps over mean times, the summary is those runs' medians and ranges, and the vector env's
+    median rate is the million env-steps per second the issue asked for."""
     from pathlib import Path
 
     from qfp_app import env_speed
@@ -251,11 +252,29 @@ def test_readme_speed_table_is_the_committed_measurement():
     data = load_results("env_speed")
     readme = (Path(__file__).resolve().parents[1] / "README.md").read_text()
     assert sections(readme)["env-speed"] == env_speed.markdown(data)
-    for row in data["rows"]:
-        assert row["rate_per_s"] == pytest.approx(row["env_steps"] / row["mean_s"])
-    assert env_speed.ratios(data["rows"]) == pytest.approx(data["ratios"])
-    rates = {r["solver"]: r["rate_per_s"] for r in data["rows"]}
-    assert rates["qfp-vector"] >= 1e6 and rates["qfp-vector-nocopy"] > rates["qfp-vector"]
+    assert len(data["runs"]) >= 3
+    for run in data["runs"]:
+        assert [r["solver"] for r in run] == list(env_speed.LABELS)
+        for row in run:
+            assert row["rate_per_s"] == pytest.approx(row["env_steps"] / row["mean_s"])
+    assert env_speed.summarize(data["runs"]) == data["summary"]  # JSON keeps floats exactly
+    rates = data["summary"]["rates"]
+    assert rates["qfp-vector"]["median"] >= 1e6
+    assert rates["qfp-vector-nocopy"]["median"] > rates["qfp-vector"]["median"]
+
+
+def test_speed_summary_is_medians_of_per_run_ratios():
+    from qfp_app import env_speed
+
+    def run(scale_single):
+        return [{"solver": s, "rate_per_s": 10.0 * (scale_single if s == "qfp-single" else 1.0)}
+                for s in env_speed.LABELS]
+
+    summary = env_speed.summarize([run(1.0), run(2.0), run(4.0)])
+    assert summary["ratios"]["vector_vs_single"] == {"median": 0.5, "min": 0.25, "max": 1.0}
+    assert summary["rates"]["qfp-single"] == {"median": 20.0, "min": 10.0, "max": 40.0}
+    with pytest.raises(ValueError, match="at least one run"):
+        env_speed.summarize([])
 
 
 class _Incomplete:

@@ -11,7 +11,9 @@ import gymnasium as gym
 import numpy as np
 import pytest
 
-import qfp_env  # noqa: F401
+import qfp_env  # noqa: F401  (registers the environments)
+from qfp_env.episode_source import DRAW_CHUNK, BackgroundEpisodeSource
+from qfp_env.generators import make_generator
 
 STEPS = 2000
 
@@ -53,6 +55,7 @@ def test_vector_throughput(benchmark, mode):
 # ---------------------------------------------------------------- native vector env at B = 1024
 B = 1024
 BATCH_STEPS = 100  # batched steps per round: 102 400 env-steps
+DRAW_ROUNDS = 25  # chunks drawn per round of the episode-draw benchmark: 800 episodes
 
 
 def _desynchronised(venv, seed: int = 0):
@@ -68,12 +71,35 @@ def _desynchronised(venv, seed: int = 0):
 
 
 @pytest.mark.parametrize("kind", ["qfp-single", "qfp-vector", "qfp-vector-nocopy", "cartpole-vector", "flightpath-single",
-                                  "flightpath-vector"])  # the single env first, on a quiet machine
+                                  "flightpath-vector", "episode-draws"])  # the single env first, on a quiet machine
 def test_env_steps_b1024(benchmark, kind):
     """Env-steps per second on New York - Chicago: the native vector env at B = 1024 (first frontier
     node as the action, as the single env's benchmark; fresh arrays, and with copy=False), the single
-    env through gym.make, and Gymnasium's CartPoleVectorEnv at the same B; rates = env_steps / mean."""
+    env through gym.make, and Gymnasium's CartPoleVectorEnv at the same B; rates = env_steps / mean.
+    "episode-draws": new episodes per second from the vector env's worker process (chunks of
+    DRAW_CHUNK sub-environments), the bound that drawing alone puts on the vector env's rate."""
     benchmark.group = "env-steps-1024"
+    if kind == "episode-draws":
+        # The vector env's own worker, asked for episodes as fast as it draws them: round-robin over
+        # the sub-environments, DRAW_CHUNK at a time (each take waits for the worker, then asks anew).
+        source = BackgroundEpisodeSource(make_generator(), B)
+        source.seed({i: np.random.default_rng(i) for i in range(B)})
+        chunks = np.arange(B).reshape(-1, DRAW_CHUNK)
+        turn = {"next": 0}
+
+        def draw():
+            for _ in range(DRAW_ROUNDS):
+                source.take(chunks[turn["next"] % len(chunks)])
+                turn["next"] += 1
+
+        benchmark.extra_info.update(solver=kind, episodes=DRAW_ROUNDS * DRAW_CHUNK, num_envs=B)
+        try:
+            # 6 warm-up rounds (150 takes, 4.7 passes over the sub-environments): past the episodes drawn
+            # ahead, into the steady state where every take waits for the busy worker.
+            benchmark.pedantic(draw, rounds=5, iterations=1, warmup_rounds=6)
+        finally:
+            source.close()
+        return
     if kind.endswith("single"):
         env = gym.make("qfp/DijkstraExpansion-v0" if kind == "qfp-single" else "qfp/FlightPath-v0")
         benchmark.extra_info.update(solver=kind, env_steps=STEPS, num_envs=1)
@@ -97,10 +123,14 @@ def test_env_steps_b1024(benchmark, kind):
         zeros = np.zeros(B, dtype=np.int64)
         choose = lambda o: zeros  # noqa: E731
 
+    episodes = {"steps": 0, "ended": 0}  # episode length under this policy, for the episode-draw bound
+
     def play():
         obs = state["obs"]
         for _ in range(BATCH_STEPS):
-            obs, *_ = venv.step(choose(obs))
+            obs, _r, term, trunc, _i = venv.step(choose(obs))
+            episodes["ended"] += int(np.count_nonzero(term | trunc))
+        episodes["steps"] += B * BATCH_STEPS
         state["obs"] = obs
 
     benchmark.extra_info.update(solver=kind, env_steps=B * BATCH_STEPS, num_envs=B)
@@ -110,3 +140,5 @@ def test_env_steps_b1024(benchmark, kind):
         benchmark.pedantic(play, rounds=10, iterations=1, warmup_rounds=10)
     finally:
         venv.close()
+    # env-steps per episode, the autoreset step included (each episode costs one draw)
+    benchmark.extra_info["steps_per_episode"] = episodes["steps"] / max(episodes["ended"], 1)

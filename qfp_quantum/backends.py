@@ -181,7 +181,7 @@ def _aer(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") 
     if backend == "qiskit-aer-dm":  # Aer's density-matrix method has no mcx: let transpile expand it
         from qiskit import transpile
 
-        qc = transpile(qc, sim, optimization_level=0)
+        qc = transpile(qc, target=_aer_target("density_matrix", device), optimization_level=0)
     counts = sim.run(qc, shots=shots).result().get_counts()
     # Qiskit's keys are bit strings with classical bit 0 on the right, every classical bit included: keep the
     # outputs (bits that feed forward, as a measured uncompute's, are not).
@@ -190,6 +190,15 @@ def _aer(circuit: Circuit, backend: str, shots: int, seed, device: str = "CPU") 
     for k, v in counts.items():
         out[int(k.replace(" ", ""), 2) & mask] += int(v)
     return dict(out)
+
+
+@lru_cache(maxsize=4)
+def _aer_target(method: str, device: str):
+    """Aer's Target for a simulation method, built once: AerSimulator builds a new one on every
+    access, and transpile(qc, backend) reads it about 80 times a circuit (90 % of a round's time)."""
+    from qiskit_aer import AerSimulator
+
+    return AerSimulator(method=method, device=device).target
 
 
 @lru_cache(maxsize=2)

@@ -40,8 +40,8 @@ from .vector_kernel import dijkstra_step, start_episodes
 
 class DijkstraExpansionVectorEnv(MeshVectorEnv):
     """See the module docstring. Keyword arguments: ``num_envs``, ``autoreset_mode``, ``copy``,
-    ``background`` (episodes drawn ahead by a worker process; default from 256 sub-environments
-    on), ``mp_context``, and the single env's (route, perturbations, wind, capacity, max_steps,
+    ``background`` (episodes drawn ahead by worker processes: True or 1 for one, an int for that
+    many, False for none; default one from 256 sub-environments on), ``mp_context``, and the single env's (route, perturbations, wind, capacity, max_steps,
     step_reward, regret_coef, reward: an :class:`ExpansionRegretReward`, invalid_action,
     invalid_penalty)."""
 
@@ -50,7 +50,7 @@ class DijkstraExpansionVectorEnv(MeshVectorEnv):
                  regret_coef: float = 100.0, reward: ExpansionRegretReward | None = None,
                  invalid_action: str = "penalize", invalid_penalty: float = -100.0,
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP, copy: bool = True,
-                 background: bool | None = None, mp_context: str | None = None, render_mode: str | None = None):
+                 background: bool | int | None = None, mp_context: str | None = None, render_mode: str | None = None):
         generator = make_generator(route, perturbations=perturbations, wind=wind)
         capacity, max_steps, reward = episode_options(generator, capacity, max_steps, reward, step_reward, regret_coef)
         if type(reward) is not ExpansionRegretReward:

@@ -24,8 +24,10 @@ from .errors import EnvConfigError
 from .generators import draw_meshes
 from .state import episode_stats
 
-#: Sub-environments whose next episodes the worker draws in one request (one numpy pass).
+#: Sub-environments whose next episodes a worker draws in one request (one numpy pass).
 DRAW_CHUNK = 32
+#: Most episode worker processes one vector env starts.
+MAX_WORKERS = 64
 
 
 @dataclass(frozen=True, eq=False)
@@ -138,32 +140,45 @@ def _serve(conn, generator, shape, shm_name) -> None:
 
 
 class BackgroundEpisodeSource:
-    """:class:`EpisodeSource` with one episode per sub-environment drawn ahead by a worker process
-    (``multiprocessing`` context ``mp_context``, default the platform's, as AsyncVectorEnv) into
-    shared memory. The generator needs ``max_nodes`` and ``max_edges``."""
+    """:class:`EpisodeSource` with one episode per sub-environment drawn ahead by ``workers``
+    worker processes (``multiprocessing`` context ``mp_context``, default the platform's, as
+    AsyncVectorEnv) into shared memory; sub-environment r belongs to worker r % workers, which owns
+    its rng. The generator needs ``max_nodes`` and ``max_edges``."""
 
-    def __init__(self, generator, num_envs: int, *, chunk: int = DRAW_CHUNK, mp_context: str | None = None):
-        self.chunk = int(chunk)
+    def __init__(self, generator, num_envs: int, *, workers: int = 1, chunk: int = DRAW_CHUNK,
+                 mp_context: str | None = None):
+        self.chunk, self.workers = int(chunk), int(workers)
+        if not 1 <= self.workers <= MAX_WORKERS:
+            raise EnvConfigError(f"workers must be 1 ... {MAX_WORKERS} episode worker processes, got {workers!r}")
         self._slots = _Slots(num_envs, int(generator.max_nodes), int(generator.max_edges))
         ctx = mp.get_context(mp_context)
-        self._conn, child = ctx.Pipe()
-        self._proc = ctx.Process(target=_serve, args=(child, generator, self._slots.shape, self._slots.shm.name),
-                                 daemon=True, name="qfp-episodes")
-        self._proc.start()
-        child.close()
-        self._ready = np.full(num_envs, -1, dtype=np.int64)  # mesh-shape key of the episode in slot r
+        self._conns, self._procs = [], []
+        for w in range(self.workers):
+            conn, child = ctx.Pipe()
+            proc = ctx.Process(target=_serve, args=(child, generator, self._slots.shape, self._slots.shm.name),
+                               daemon=True, name=f"qfp-episodes-{w}")
+            proc.start()
+            child.close()
+            self._conns.append(conn)
+            self._procs.append(proc)
+        self._ready = np.full(num_envs, -1, dtype=np.int64)  # mesh-shape number of the episode in slot r
         self._asked = np.zeros(num_envs, dtype=np.bool_)  # drawn or being drawn, not yet taken
-        self._pending: list[int] = []
-        self._inflight: deque[list[int]] = deque()
+        self._pending: list[list[int]] = [[] for _ in range(self.workers)]
+        self._inflight: list[deque[list[int]]] = [deque() for _ in range(self.workers)]
         self._topologies: dict[int, FlightMesh] = {}
+        self._numbers: dict[tuple[int, int], int] = {}  # (worker, the worker's key) -> mesh-shape number
 
     def seed(self, rngs: dict[int, np.random.Generator]) -> None:
-        self._drain()
+        for w in range(self.workers):
+            self._drain(w)
         for r in rngs:
             self._ready[r] = -1
             self._asked[r] = False
         self._unpend(list(rngs))
-        self._send(("seed", dict(rngs)))
+        for w in range(self.workers):
+            mine = {r: g for r, g in rngs.items() if r % self.workers == w}
+            if mine:
+                self._send(w, ("seed", mine))
 
     def take(self, rows) -> list[EpisodeGroup]:
         rows = np.asarray(rows, dtype=np.int64)
@@ -172,13 +187,14 @@ class BackgroundEpisodeSource:
             self._unpend(missing)
             self._ask(missing)
         if (self._ready[rows] < 0).any():
-            pending = set(self._pending)
-            queued = [r for r in rows.tolist() if self._ready[r] < 0 and r in pending]
+            pending = [set(p) for p in self._pending]
+            queued = [r for r in rows.tolist() if self._ready[r] < 0 and r in pending[r % self.workers]]
             if queued:
                 self._unpend(queued)
                 self._ask(queued)
-            while (self._ready[rows] < 0).any():
-                self._receive()
+            for r in rows.tolist():
+                while self._ready[r] < 0:
+                    self._receive(r % self.workers)
         keys = self._ready[rows]
         out = []
         one = keys.min() == keys.max()
@@ -191,61 +207,71 @@ class BackgroundEpisodeSource:
                                     stats[:, 0], stats[:, 1], stats[:, 2].astype(np.int64)))
         self._ready[rows] = -1
         self._asked[rows] = False
-        self._pending.extend(rows.tolist())
-        while len(self._pending) >= self.chunk:
-            self._ask(self._pending[:self.chunk])
-            self._pending = self._pending[self.chunk:]
+        for r in rows.tolist():
+            self._pending[r % self.workers].append(r)
+        for w, pending in enumerate(self._pending):
+            while len(pending) >= self.chunk:
+                self._ask_worker(w, pending[:self.chunk])
+                del pending[:self.chunk]
         # Replies are read when a row needs them (they are a few hundred bytes; the pipe holds many).
         return out
 
     def _unpend(self, rows: list[int]) -> None:
         drop = set(rows)
-        self._pending = [r for r in self._pending if r not in drop]
+        for w, pending in enumerate(self._pending):
+            self._pending[w] = [r for r in pending if r not in drop]
 
     def _ask(self, rows: list[int]) -> None:
-        for start in range(0, len(rows), self.chunk):
-            part = rows[start:start + self.chunk]
-            self._asked[part] = True
-            self._inflight.append(part)
-            self._send(("draw", part))
+        for w in range(self.workers):
+            mine = [r for r in rows if r % self.workers == w]
+            for start in range(0, len(mine), self.chunk):
+                self._ask_worker(w, mine[start:start + self.chunk])
 
-    def _send(self, msg) -> None:
+    def _ask_worker(self, w: int, rows: list[int]) -> None:
+        if rows:
+            self._asked[rows] = True
+            self._inflight[w].append(rows)
+            self._send(w, ("draw", rows))
+
+    def _send(self, w: int, msg) -> None:
         try:
-            self._conn.send(msg)
+            self._conns[w].send(msg)
         except (BrokenPipeError, OSError):
-            raise self._died() from None
+            raise self._died(w) from None
 
-    def _died(self) -> EnvConfigError:
-        self._proc.join(timeout=1)
-        return EnvConfigError(f"the episode worker process died (exit code {self._proc.exitcode}); "
+    def _died(self, w: int) -> EnvConfigError:
+        self._procs[w].join(timeout=1)
+        return EnvConfigError(f"episode worker process {w} died (exit code {self._procs[w].exitcode}); "
                               "make a new environment")
 
-    def _receive(self) -> None:
+    def _receive(self, w: int) -> None:
         try:
-            status, rows, payload = self._conn.recv()
+            status, rows, payload = self._conns[w].recv()
         except (EOFError, OSError):
-            raise self._died() from None
-        self._inflight.popleft()
+            raise self._died(w) from None
+        self._inflight[w].popleft()
         if status == "error":
             raise EnvConfigError(f"drawing episodes for sub-environments {rows[:8]} failed in the worker: {payload}")
         for key, top, envs in payload:
             if top is not None:
-                self._topologies[key] = top
-            self._ready[envs] = key
+                self._topologies[self._numbers.setdefault((w, key), len(self._numbers))] = top
+            self._ready[envs] = self._numbers[(w, key)]
 
-    def _drain(self) -> None:
-        while self._inflight:
-            self._receive()
+    def _drain(self, w: int) -> None:
+        while self._inflight[w]:
+            self._receive(w)
 
     def close(self) -> None:
-        if self._proc is not None:
-            if self._proc.is_alive():
-                try:
-                    self._conn.send(("close",))
-                except (BrokenPipeError, OSError):
-                    pass
-                self._proc.join(timeout=5)
-                if self._proc.is_alive():
-                    self._proc.kill()
-            self._proc = None
+        if self._procs:
+            for conn, proc in zip(self._conns, self._procs):
+                if proc.is_alive():
+                    try:
+                        conn.send(("close",))
+                    except (BrokenPipeError, OSError):
+                        pass
+            for proc in self._procs:
+                proc.join(timeout=5)
+                if proc.is_alive():
+                    proc.kill()
+            self._procs = []
             self._slots.close(unlink=True)

@@ -4,8 +4,10 @@ num_envs=B, vectorization_mode="vector_entry_point")``.
 B flights stepped by one numba kernel (:mod:`qfp_env.vector_kernel`), episodes drawn as for
 :class:`~qfp_env.dijkstra_vector_env.DijkstraExpansionVectorEnv` (same seeding, autoreset modes,
 ``copy`` and ``background``). Sub-environment i with seed s flies exactly as the single env with
-seed s (tested). Its observations are small, so they are always fresh arrays. An episode is one edge per layer (22 steps on New York - Chicago), so a new
-mesh is drawn every 22 steps per sub-environment: drawing meshes, not stepping, bounds its rate.
+seed s (tested). Its observations are small, so they are always fresh arrays. An episode is one
+edge per layer (22 steps on New York - Chicago), so a new mesh is drawn every 22 steps per
+sub-environment: drawing meshes, not stepping, bounds its rate (``background=2`` or more spreads
+the draws over more worker processes, where there are cores for them).
 Info: ``action_mask``, ``node``, ``layer``, ``fuel_kg`` (with ``_key`` masks); ``invalid_action``
 and ``message`` where an action was invalid.
 """
@@ -31,7 +33,7 @@ class FlightPathVectorEnv(MeshVectorEnv):
     def __init__(self, num_envs: int = 1, route=None, *, perturbations: int = 5, wind=None,
                  invalid_action: str = "penalize", invalid_penalty: float = -1e4,
                  autoreset_mode: str | AutoresetMode = AutoresetMode.NEXT_STEP, copy: bool = True,
-                 background: bool | None = None, mp_context: str | None = None, render_mode: str | None = None):
+                 background: bool | int | None = None, mp_context: str | None = None, render_mode: str | None = None):
         generator = make_generator(route, perturbations=perturbations, wind=wind)
         self._setup(num_envs, generator, autoreset_mode=autoreset_mode, copy=copy, background=background,
                     mp_context=mp_context, invalid_action=invalid_action, invalid_penalty=invalid_penalty,

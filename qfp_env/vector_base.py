@@ -18,7 +18,7 @@ from gymnasium.vector import AutoresetMode, VectorEnv
 from qfp_graph.limits import check_int
 
 from .dijkstra_env import check_invalid_policy
-from .episode_source import BackgroundEpisodeSource, EpisodeSource, topology_key
+from .episode_source import MAX_WORKERS, BackgroundEpisodeSource, EpisodeSource, topology_key
 from .errors import EnvConfigError, InvalidActionError
 
 #: Autoreset modes by Gymnasium's value ("NextStep") and by name ("next_step").
@@ -88,11 +88,16 @@ class MeshVectorEnv(VectorEnv):
         self.w = np.zeros((b, 0))  # (B, E) kg: each sub-environment's edge weights, as wide as the widest shape
         sized = hasattr(generator, "max_edges")
         if background is None:
-            background = b >= BACKGROUND_MIN_ENVS and sized
-        elif background and not sized:
-            raise EnvConfigError("background=True needs a generator with max_nodes and max_edges (the size of "
-                                 "its shared episode slots)")
-        self.episodes = (BackgroundEpisodeSource(generator, b, mp_context=mp_context) if background
+            workers = 1 if b >= BACKGROUND_MIN_ENVS and sized else 0
+        else:
+            # True is one worker process, an int that many, False (or 0) none
+            workers = check_int("background (episode worker processes, or a bool)",
+                                int(background) if isinstance(background, bool) else background, 0, MAX_WORKERS,
+                                error=EnvConfigError)
+            if workers and not sized:
+                raise EnvConfigError("background episode workers need a generator with max_nodes and max_edges "
+                                     "(the size of their shared episode slots)")
+        self.episodes = (BackgroundEpisodeSource(generator, b, workers=workers, mp_context=mp_context) if workers
                          else EpisodeSource(generator, b))
 
     # ------------------------------------------------------------------ subclass hooks

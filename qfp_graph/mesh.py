@@ -7,6 +7,7 @@ node is connected to every node of the next layer. Edges are sorted by source no
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from functools import cached_property, lru_cache
 
@@ -19,6 +20,7 @@ from .fuel import PaperCruiseModel, edges_fuel_kg, fuel_model
 from .geo import M_PER_DEG_LAT, great_circle_m, intermediate_points
 from .limits import MAX_LAYERS, check_int, check_mesh_size
 from .routes import Route, Waypoint
+from .seeded_uniform import fast_seeds, uniform_rows
 from .units import A320_CEILING_FT
 from .wind import StackedWind
 
@@ -322,7 +324,12 @@ def build_meshes(
         raise MeshError(f"a mesh needs at least 3 layers (an intermediate one), got {n_layers}")
     k, inner = len(seeds), base[1:-1]  # (L-2, 3)
     steps = np.array([lat_step_deg, lon_step_deg, alt_step_ft])
-    offsets = np.stack([np.random.default_rng(s).uniform(-1.0, 1.0, size=(inner.shape[0], c - 1, 3)) for s in seeds])
+    shape = (inner.shape[0], c - 1, 3)
+    ints = fast_seeds(seeds)
+    if ints is not None:  # default_rng(s).uniform(-1, 1, shape) for each, without building k Generators
+        offsets = uniform_rows(ints, -1.0, 1.0, math.prod(shape)).reshape(k, *shape)
+    else:
+        offsets = np.stack([np.random.default_rng(s).uniform(-1.0, 1.0, size=shape) for s in seeds])
     copies = inner[None, :, None, :] + np.concatenate([np.zeros((k, inner.shape[0], 1, 3)), offsets * steps], axis=2)
     copies[..., 0] = np.clip(copies[..., 0], -90.0, 90.0)
     copies[..., 1] = (copies[..., 1] + 180.0) % 360.0 - 180.0

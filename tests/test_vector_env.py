@@ -123,11 +123,35 @@ def test_flightpath_vector_equals_single_envs(seed, num_envs, mode, route, wind,
     play_both(FLIGHT, kw, num_envs, seed, 60, mode, p_invalid, False, action_seed)
 
 
-@pytest.mark.parametrize("env_id", [DIJKSTRA, FLIGHT])
-def test_background_worker_draws_the_same_episodes(env_id):
-    """Episodes drawn ahead by the worker process: the same trajectories, many episodes long."""
+@pytest.mark.parametrize("env_id,workers", [(DIJKSTRA, True), (FLIGHT, True), (DIJKSTRA, 2), (FLIGHT, 3)])
+def test_background_workers_draw_the_same_episodes(env_id, workers):
+    """Episodes drawn ahead by one or several worker processes (sub-environment r is worker
+    r % workers's): the same trajectories, many episodes long."""
     kw = {**SMALL, "max_steps": 15} if env_id == DIJKSTRA else SMALL
-    assert play_both(env_id, kw, 3, 11, 400, "next_step", 0.02, True, 5) > 20
+    assert play_both(env_id, kw, 5, 11, 300, "next_step", 0.02, workers, 5) > 20
+
+
+def test_several_workers_share_mesh_shapes_and_reseed():
+    """Each worker numbers the mesh shapes it draws itself; the env maps them to one table, and a
+    reseed of some sub-environments goes to their workers (the same episodes as a fresh env)."""
+    a = DijkstraExpansionVectorEnv(6, "paper", perturbations=1, background=3)
+    b = DijkstraExpansionVectorEnv(6, "paper", perturbations=1, background=False)
+    try:
+        for venv in (a, b):
+            venv.reset(seed=4)
+            venv.reset(seed=[None, 9, None, None, 30, None])
+        for name in ("position", "layer", "node_mask", "distance"):
+            assert np.array_equal(a.reset(seed=[1, 2, 3, 4, 5, 6])[0][name], b.reset(seed=[1, 2, 3, 4, 5, 6])[0][name])
+        assert len(a.episodes._procs) == 3 and len(a._topologies) == len(b._topologies) > 1
+    finally:
+        a.close()
+        b.close()
+
+
+@pytest.mark.parametrize("background", [-1, 65, 1.5, "2"])
+def test_a_bad_worker_count_is_refused(background):
+    with pytest.raises(EnvConfigError, match="background"):
+        DijkstraExpansionVectorEnv(2, **SMALL, background=background)
 
 
 def test_make_vec_defaults_to_the_native_env_and_spaces_hold():
@@ -233,9 +257,9 @@ def test_worker_errors_and_a_dead_worker_are_reported():
     venv.close()
     dead = DijkstraExpansionVectorEnv(2, **SMALL, background=True)
     obs, _ = dead.reset(seed=0)
-    dead.episodes._proc.kill()
-    dead.episodes._proc.join()
-    with pytest.raises(EnvConfigError, match="worker process died"):
+    dead.episodes._procs[0].kill()
+    dead.episodes._procs[0].join()
+    with pytest.raises(EnvConfigError, match="episode worker process 0 died"):
         for _ in range(200):
             obs, *_ = dead.step(np.argmax(obs["action_mask"], axis=1))
 

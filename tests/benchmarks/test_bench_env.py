@@ -111,8 +111,11 @@ def test_env_steps_b1024(benchmark, kind):
         state = {"obs": venv.reset(seed=0)[0]}
         choose = lambda o: np.argmax(o["action_mask"], axis=1)  # noqa: E731
     elif kind.startswith("qfp-vector"):
+        # copy=False returns the env's own arrays, and then the episode draws bound the rate: two worker
+        # processes share them (with the main process, on this machine's two cores)
+        fast = kind == "qfp-vector-nocopy"
         venv = gym.make_vec("qfp/DijkstraExpansion-v0", num_envs=B, vectorization_mode="vector_entry_point",
-                            copy=kind == "qfp-vector")
+                            copy=not fast, background=2 if fast else None)
         state = {"obs": _desynchronised(venv)}
         choose = lambda o: np.argmax(o["action_mask"], axis=1)  # noqa: E731
     else:

@@ -16,7 +16,7 @@ from .records import made_by
 GROUP = "env-steps-1024"
 #: the benchmark rows, by the ``solver`` each records
 LABELS = {"qfp-vector": "DijkstraExpansion-v0, native vector env, B = 1 024",
-          "qfp-vector-nocopy": "the same with copy=False (the env's own arrays)",
+          "qfp-vector-nocopy": "the same with copy=False (the env's own arrays) and background=2",
           "qfp-single": "DijkstraExpansion-v0, single env (gym.make)",
           "cartpole-vector": "CartPoleVectorEnv (Gymnasium), B = 1 024",
           "flightpath-vector": "FlightPath-v0, native vector env, B = 1 024",
@@ -88,13 +88,13 @@ def markdown(data: dict) -> str:
     draws = first["episode-draws"]
     span = lambda k: f"{rng[k]['min']:.1f}–{rng[k]['max']:.1f}x"  # noqa: E731
     return ("\n".join(lines) + f"\n\nThe native vector env: **{ratio['vector_vs_single']:.1f}x** the single env's rate "
-            f"(runs: {span('vector_vs_single')}), {ratio['nocopy_vs_single']:.1f}x with copy=False "
+            f"(runs: {span('vector_vs_single')}), **{ratio['nocopy_vs_single']:.1f}x** with copy=False and two workers "
             f"({span('nocopy_vs_single')}), {ratio['vector_vs_cartpole_vector']:.2f}x CartPoleVectorEnv's at the same B; "
             f"FlightPath-v0's native vector env {ratio['flightpath_vector_vs_single']:.1f}x its single env's (a new mesh "
             f"every 22 steps per sub-environment bounds it). Every episode needs a new mesh and the fuel of its "
-            f"edges, which the worker process draws on the second core: {draws['episodes']:,} a round "
+            f"edges, which a worker process draws on the second core: {draws['episodes']:,} a round "
             f"(median {draws['steps_per_episode'] / rate['episode-draws']['median'] * 1e6:.0f} µs each), each lasting "
-            f"{draws['steps_per_episode']:.1f} env-steps under this policy, so the worker alone allows "
-            f"{ratio['draw_bound_vs_single']:.1f}x the single env's rate ({span('draw_bound_vs_single')}); the vector "
-            f"env reaches {ratio['vector_vs_draw_bound']:.0%} of that bound, {ratio['nocopy_vs_draw_bound']:.0%} with "
-            f"copy=False. {made_by(data)}\n")
+            f"{draws['steps_per_episode']:.1f} env-steps under this policy, so one worker alone allows "
+            f"{ratio['draw_bound_vs_single']:.1f}x the single env's rate ({span('draw_bound_vs_single')}); the default "
+            f"vector env reaches {ratio['vector_vs_draw_bound']:.0%} of that bound, copy=False with two workers "
+            f"{ratio['nocopy_vs_draw_bound']:.0%}. {made_by(data)}\n")

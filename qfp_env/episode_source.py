@@ -103,9 +103,27 @@ class _Slots:
             self.shm.unlink()
 
 
+def keep_freed_memory(trim_bytes: int = 64 << 20) -> bool:
+    """Tune glibc's allocator in this process to keep freed memory (up to ``trim_bytes`` at the top
+    of the heap, and blocks under 32 MiB from the heap, not fresh maps). By default glibc hands
+    memory back to the OS as soon as a little more than the last large block is free, so each
+    mesh's numpy temporaries (a few hundred kB for a chunk of meshes) fault their pages in anew:
+    18 page faults a mesh, a third of drawing it (measured, 2026-12-14). Called in the episode
+    workers, which are qfp's own processes; False where the C library is not glibc."""
+    import ctypes
+
+    try:
+        mallopt = ctypes.CDLL("libc.so.6").mallopt
+    except (OSError, AttributeError):  # macOS, musl, Windows: nothing to tune
+        return False
+    m_trim_threshold, m_mmap_threshold = -1, -3  # glibc's malloc.h
+    return bool(mallopt(m_trim_threshold, int(trim_bytes)) and mallopt(m_mmap_threshold, 32 << 20))
+
+
 def _serve(conn, generator, shape, shm_name) -> None:
     """The worker process: owns the rngs; answers every "draw" by writing the episodes into the
     shared slots and naming their mesh shapes (a topology is sent once, then by its number)."""
+    keep_freed_memory()
     slots = _Slots(*shape, name=shm_name)
     rngs: dict[int, np.random.Generator] = {}
     keys: dict[tuple[bytes, bytes, bytes], int] = {}
@@ -166,7 +184,9 @@ class BackgroundEpisodeSource:
         self._pending: list[list[int]] = [[] for _ in range(self.workers)]
         self._inflight: list[deque[list[int]]] = [deque() for _ in range(self.workers)]
         self._topologies: dict[int, FlightMesh] = {}
-        self._numbers: dict[tuple[int, int], int] = {}  # (worker, the worker's key) -> mesh-shape number
+        # Mesh shapes, numbered by content across the workers (each worker numbers the shapes it draws).
+        self._numbers: dict[tuple[int, int], int] = {}  # (worker, the worker's key) -> number
+        self._by_content: dict[tuple[bytes, bytes, bytes], int] = {}
 
     def seed(self, rngs: dict[int, np.random.Generator]) -> None:
         for w in range(self.workers):
@@ -253,8 +273,10 @@ class BackgroundEpisodeSource:
         if status == "error":
             raise EnvConfigError(f"drawing episodes for sub-environments {rows[:8]} failed in the worker: {payload}")
         for key, top, envs in payload:
-            if top is not None:
-                self._topologies[self._numbers.setdefault((w, key), len(self._numbers))] = top
+            if top is not None:  # a shape this worker had not drawn; another worker may have
+                number = self._by_content.setdefault(topology_key(top), len(self._by_content))
+                self._numbers[(w, key)] = number
+                self._topologies[number] = top
             self._ready[envs] = self._numbers[(w, key)]
 
     def _drain(self, w: int) -> None:

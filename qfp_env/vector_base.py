@@ -84,6 +84,7 @@ class MeshVectorEnv(VectorEnv):
         self._every.setflags(write=False)
         self._seeded = False
         self._topologies: dict[tuple[bytes, bytes, bytes], int] = {}
+        self._by_object: dict[int, tuple[object, int]] = {}  # id(topology) -> (topology, row)
         self.top_id = np.zeros(b, dtype=np.int64)
         self.w = np.zeros((b, 0))  # (B, E) kg: each sub-environment's edge weights, as wide as the widest shape
         sized = hasattr(generator, "max_edges")
@@ -135,6 +136,16 @@ class MeshVectorEnv(VectorEnv):
 
     def _topology_id(self, top) -> int:
         """Row of ``top`` in the shape tables: the sub-environments of one mesh shape share its arrays."""
+        seen = self._by_object.get(id(top))
+        if seen is not None and seen[0] is top:  # the same topology object as before: skip its content key
+            return seen[1]
+        tid = self._topology_row(top)
+        if len(self._by_object) >= MAX_TOPOLOGIES:  # a generator that makes a new object per mesh
+            self._by_object.clear()
+        self._by_object[id(top)] = (top, tid)
+        return tid
+
+    def _topology_row(self, top) -> int:
         key = topology_key(top)
         tid = self._topologies.get(key)
         if tid is None:

@@ -142,7 +142,8 @@ def test_several_workers_share_mesh_shapes_and_reseed():
             venv.reset(seed=[None, 9, None, None, 30, None])
         for name in ("position", "layer", "node_mask", "distance"):
             assert np.array_equal(a.reset(seed=[1, 2, 3, 4, 5, 6])[0][name], b.reset(seed=[1, 2, 3, 4, 5, 6])[0][name])
-        assert len(a.episodes._procs) == 3 and len(a._topologies) == len(b._topologies) > 1
+        # one number per shape across the workers, not one per worker and shape
+        assert len(a.episodes._procs) == 3 and len(a.episodes._topologies) == len(a._topologies) == len(b._topologies) > 1
     finally:
         a.close()
         b.close()
@@ -319,3 +320,37 @@ def test_flightpath_vector_refuses_incomplete_meshes():
     venv = FlightPathVectorEnv(2, _Incomplete())
     with pytest.raises(EnvConfigError, match="complete meshes"):
         venv.reset(seed=0)
+
+
+def _faults_while_allocating(tune: bool) -> int:
+    """Minor page faults of a fresh process that allocates and frees numpy temporaries of a few
+    hundred kB, as drawing a chunk of meshes does (after ``keep_freed_memory`` if ``tune``)."""
+    import resource
+
+    from qfp_env.episode_source import keep_freed_memory
+
+    assert not tune or keep_freed_memory()  # glibc (Linux): the tuning applies
+    x = np.random.default_rng(0).random(40_000)
+
+    def chunk():  # ten 320 kB temporaries alive at once, then all freed
+        parts = [np.sin(x + i) for i in range(10)]
+        return sum(float(p[0]) for p in parts)
+
+    for _ in range(5):
+        chunk()
+    before = resource.getrusage(resource.RUSAGE_SELF).ru_minflt
+    for _ in range(50):
+        chunk()
+    return resource.getrusage(resource.RUSAGE_SELF).ru_minflt - before
+
+
+def test_episode_workers_keep_freed_memory():
+    """The episode workers tune glibc to keep freed memory: without it, every temporary faults its
+    pages in anew (hundreds of faults here), with it none do."""
+    import multiprocessing as mp
+
+    with mp.get_context("spawn").Pool(1) as pool:
+        untuned = pool.apply(_faults_while_allocating, (False,))
+    with mp.get_context("spawn").Pool(1) as pool:
+        tuned = pool.apply(_faults_while_allocating, (True,))
+    assert untuned > 200 and tuned < untuned / 20, (untuned, tuned)

@@ -41,9 +41,9 @@ from .vector_kernel import dijkstra_step, start_episodes
 class DijkstraExpansionVectorEnv(MeshVectorEnv):
     """See the module docstring. Keyword arguments: ``num_envs``, ``autoreset_mode``, ``copy``,
     ``background`` (episodes drawn ahead by worker processes: True or 1 for one, an int for that
-    many, False for none; default one from 256 sub-environments on), ``mp_context``, and the single env's (route, perturbations, wind, capacity, max_steps,
-    step_reward, regret_coef, reward: an :class:`ExpansionRegretReward`, invalid_action,
-    invalid_penalty)."""
+    many, False for none; default one from 256 sub-environments on), ``mp_context``, and the
+    single env's (route, perturbations, wind, capacity, max_steps, step_reward, regret_coef,
+    reward: an :class:`ExpansionRegretReward`, invalid_action, invalid_penalty)."""
 
     def __init__(self, num_envs: int = 1, route=None, *, perturbations: int = 5, wind=None,
                  capacity: int | None = None, max_steps: int | None = None, step_reward: float = -1.0,

@@ -74,8 +74,9 @@ def _desynchronised(venv, seed: int = 0):
                                   "flightpath-vector", "episode-draws"])  # the single env first, on a quiet machine
 def test_env_steps_b1024(benchmark, kind):
     """Env-steps per second on New York - Chicago: the native vector env at B = 1024 (first frontier
-    node as the action, as the single env's benchmark; fresh arrays, and with copy=False), the single
-    env through gym.make, and Gymnasium's CartPoleVectorEnv at the same B; rates = env_steps / mean.
+    node as the action, as the single env's benchmark; fresh arrays, and with copy=False and two
+    episode workers), the single env through gym.make, and Gymnasium's CartPoleVectorEnv at the
+    same B; rates = env_steps / mean.
     "episode-draws": new episodes per second from the vector env's worker process (chunks of
     DRAW_CHUNK sub-environments), the bound that drawing alone puts on the vector env's rate."""
     benchmark.group = "env-steps-1024"

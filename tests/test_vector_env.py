@@ -267,8 +267,8 @@ def test_worker_errors_and_a_dead_worker_are_reported():
 
 def test_readme_speed_table_is_the_committed_measurement():
     """The README's table is rendered from results/env_speed.json: every run's rates are its own
-    env-steps over mean times, the summary is those runs' medians and ranges, and the vector env's
-    median rate is the million env-steps per second the issue asked for."""
+    env-steps over mean times, the summary is those runs' medians and ranges, and the medians are
+    the million env-steps per second and the 20x the issue asked for."""
     from pathlib import Path
 
     from qfp_app import env_speed
@@ -286,6 +286,8 @@ def test_readme_speed_table_is_the_committed_measurement():
     rates = data["summary"]["rates"]
     assert rates["qfp-vector"]["median"] >= 1e6
     assert rates["qfp-vector-nocopy"]["median"] > rates["qfp-vector"]["median"]
+    # the issue's 20x, with copy=False and two episode workers (the default, with fresh arrays, is copy-bound)
+    assert data["summary"]["ratios"]["nocopy_vs_single"]["median"] >= 20
 
 
 def test_speed_summary_is_medians_of_per_run_ratios():
